@@ -1,0 +1,6 @@
+file(GLOB GRASPDB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+graspdb_add_executable(graspdb_cli ${GRASPDB_CLI_SOURCES})
+set_target_properties(graspdb_cli PROPERTIES OUTPUT_NAME graspdb)
+target_compile_definitions(graspdb_cli PRIVATE
+  GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+install(TARGETS graspdb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

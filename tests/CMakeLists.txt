@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file, so heavy template instantiations compile in parallel and a
+# module's tests are built only from its own folder. Every folder mirrors include/graspdb/.
+file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz support data CMakeLists.txt)
+foreach(module IN LISTS GRASPDB_TEST_MODULES)
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
+    continue()
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  foreach(source IN LISTS sources)
+    get_filename_component(stem ${source} NAME_WE)
+    set(target test_${module}_${stem})
+    graspdb_add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_compile_definitions(${target} PRIVATE
+      GRASPDB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
+                         PROPERTIES LABELS ${module})
+  endforeach()
+endforeach()
+
+# The installed package, used from a separate project exactly as a user would.
+add_test(NAME downstream.find_package
+         COMMAND ${CMAKE_COMMAND}
+           -DGRASPDB_BUILD_DIR=${PROJECT_BINARY_DIR}
+           -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-work
+           -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(downstream.find_package PROPERTIES LABELS downstream)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(graspdb_downstream LANGUAGES CXX)
+find_package(graspdb CONFIG REQUIRED)
+add_executable(downstream_app main.cpp)
+target_link_libraries(downstream_app PRIVATE graspdb::graspdb)
