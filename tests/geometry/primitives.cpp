@@ -209,9 +209,8 @@ TEST(MakeCapsule, IsWatertightAndOutward) {
   for (int rings : {1, 2, 5}) {
     const TriMesh capsule = make_capsule(0.5, 2.0, 6, rings);
     expect_well_formed(capsule);
-    EXPECT_TRUE(every_normal_points_away_from(capsule, [](const Vec3& p) {
-      return Vec3(0.0, 0.0, std::clamp(p.z(), -1.0, 1.0));
-    }));
+    EXPECT_TRUE(every_normal_points_away_from(
+        capsule, [](const Vec3& p) { return Vec3(0.0, 0.0, std::clamp(p.z(), -1.0, 1.0)); }));
   }
 }
 

@@ -203,8 +203,10 @@ TEST(AnalyzeTopology, SortedCensusMatchesAMapCensusOnRandomSoups) {
     TriMesh mesh;
     const int vertex_count = 5 + trial;
     for (int v = 0; v < vertex_count; ++v) mesh.vertices.emplace_back(v, v * v % 7, v % 3);
-    std::uniform_int_distribution<std::uint32_t> index(0, static_cast<std::uint32_t>(vertex_count - 1));
-    for (int t = 0; t < 3 * vertex_count; ++t) mesh.triangles.push_back({index(rng), index(rng), index(rng)});
+    std::uniform_int_distribution<std::uint32_t> index(
+        0, static_cast<std::uint32_t>(vertex_count - 1));
+    for (int t = 0; t < 3 * vertex_count; ++t)
+      mesh.triangles.push_back({index(rng), index(rng), index(rng)});
     const MeshTopology fast = analyze_topology(mesh);
     const MeshTopology slow = census_by_map(mesh);
     EXPECT_EQ(fast.edges, slow.edges);

@@ -143,7 +143,8 @@ inline MassProperties compute_mass_properties(const TriMesh& mesh,
     mp.center_of_mass = reference + offset;
     // Second moment about the centre of mass by the parallel-axis shift, then
     // I = tr(C) 1 - C for the covariance-like C = integral (x - com)(x - com)^T dV.
-    const Mat3 second = sign * sums.volume_second_moment() - mp.volume * offset * offset.transpose();
+    const Mat3 second =
+        sign * sums.volume_second_moment() - mp.volume * offset * offset.transpose();
     mp.inertia = second.trace() * Mat3::Identity() - second;
     mp.inertia = 0.5 * (mp.inertia + mp.inertia.transpose()).eval();
     const Eigen::SelfAdjointEigenSolver<Mat3> eigen(mp.inertia);

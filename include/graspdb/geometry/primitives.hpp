@@ -145,8 +145,8 @@ inline TriMesh make_cylinder(double radius, double height, int segments) {
   detail::require_positive("make_cylinder", "radius", radius);
   detail::require_positive("make_cylinder", "height", height);
   detail::require_count("make_cylinder", "segments", segments, 3, detail::max_segments);
-  const std::array<detail::ProfilePoint, 4> profile{{
-      {0.0, -0.5 * height}, {radius, -0.5 * height}, {radius, 0.5 * height}, {0.0, 0.5 * height}}};
+  const std::array<detail::ProfilePoint, 4> profile{
+      {{0.0, -0.5 * height}, {radius, -0.5 * height}, {radius, 0.5 * height}, {0.0, 0.5 * height}}};
   return detail::revolve(profile, segments);
 }
 
@@ -172,8 +172,8 @@ inline TriMesh make_torus(double major_radius, double minor_radius, int major_se
   detail::require_positive("make_torus", "minor_radius", minor_radius);
   if (!(minor_radius < major_radius)) {
     throw Error("make_torus", "minor_radius",
-                "must be smaller than major_radius (" + std::to_string(major_radius) +
-                    "), got " + std::to_string(minor_radius));
+                "must be smaller than major_radius (" + std::to_string(major_radius) + "), got " +
+                    std::to_string(minor_radius));
   }
   detail::require_count("make_torus", "major_segments", major_segments, 3, detail::max_segments);
   detail::require_count("make_torus", "minor_segments", minor_segments, 3, detail::max_segments);

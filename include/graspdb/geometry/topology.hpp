@@ -3,8 +3,8 @@
 /// Combinatorial checks of a triangle mesh: is it closed, edge-manifold and consistently
 /// oriented (so that volume and inertia by the divergence theorem mean something), how many
 /// pieces has it, what is its Euler characteristic. Edges are found by sorting packed 64-bit
-/// edge keys, not by a map, so a call costs one sort of 3F integers and allocates nothing
-/// when a `TopologyScratch` is reused.
+/// edge keys (a radix sort), not by a map, so a call costs a few linear passes over 3F integers
+/// and allocates nothing when a `TopologyScratch` is reused.
 
 #include <algorithm>
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/geometry/detail/radix_sort.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
@@ -54,6 +55,7 @@ struct MeshTopology {
 /// Reusable buffers for `analyze_topology`; keep one per thread to avoid allocation.
 struct TopologyScratch {
   std::vector<std::uint64_t> edge_keys;
+  std::vector<std::uint64_t> sort_buffer;
   std::vector<std::uint32_t> parent;
   std::vector<std::uint8_t> referenced;
 };
@@ -91,8 +93,8 @@ inline bool is_degenerate(const TriMesh& mesh, const Triangle& t) noexcept {
 inline MeshTopology analyze_topology(const TriMesh& mesh, TopologyScratch& scratch) {
   const std::size_t vertex_count = mesh.vertices.size();
   if (vertex_count >= (std::size_t{1} << 31)) {
-    throw Error("mesh", "", "too many vertices for 32-bit edge keys: " +
-                                std::to_string(vertex_count));
+    throw Error("mesh", "",
+                "too many vertices for 32-bit edge keys: " + std::to_string(vertex_count));
   }
   MeshTopology result;
   result.triangles = mesh.triangles.size();
@@ -106,8 +108,10 @@ inline MeshTopology analyze_topology(const TriMesh& mesh, TopologyScratch& scrat
   for (std::uint32_t v = 0; v < vertex_count; ++v) parent[v] = v;
   referenced.assign(vertex_count, 0);
 
-  // Key of a directed edge a -> b: min(a,b) in bits 33..63, max(a,b) in bits 1..32 and in
-  // bit 0 whether it runs from the larger index to the smaller.
+  // Key of a directed edge a -> b: min(a,b) above max(a,b) above one bit saying whether it
+  // runs from the larger index to the smaller; each index takes `index_bits`.
+  int index_bits = 1;
+  while ((std::size_t{1} << index_bits) < vertex_count) ++index_bits;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Triangle& tri = mesh.triangles[t];
     for (std::uint32_t v : tri) {
@@ -124,14 +128,14 @@ inline MeshTopology analyze_topology(const TriMesh& mesh, TopologyScratch& scrat
       if (a == b) continue;
       const std::uint64_t lo = std::min(a, b);
       const std::uint64_t hi = std::max(a, b);
-      keys.push_back((lo << 33) | (hi << 1) | (a > b ? 1u : 0u));
+      keys.push_back((lo << (index_bits + 1)) | (hi << 1) | (a > b ? 1u : 0u));
     }
     detail::unite(parent, tri[0], tri[1]);
     detail::unite(parent, tri[1], tri[2]);
     if (detail::is_degenerate(mesh, tri)) ++result.degenerate_triangles;
   }
 
-  std::sort(keys.begin(), keys.end());
+  detail::radix_sort(keys, scratch.sort_buffer, 2 * index_bits + 1);
   for (std::size_t i = 0; i < keys.size();) {
     const std::uint64_t edge = keys[i] >> 1;
     std::size_t uses = 0;

@@ -38,13 +38,14 @@ inline constexpr int distance_quadrature_depth = 14;
 /// with area `area`.
 inline double distance_rule(const Vec3& a, const Vec3& b, const Vec3& c, double area) noexcept {
   using R = Dunavant7;
-  const auto at = [&](double la, double lb, double lc) { return (la * a + lb * b + lc * c).norm(); };
+  const auto at = [&](double la, double lb, double lc) {
+    return (la * a + lb * b + lc * c).norm();
+  };
   const double third = 1.0 / 3.0;
-  const double sum = R::w0 * at(third, third, third) +
-                     R::w1 * (at(R::a1, R::b1, R::b1) + at(R::b1, R::a1, R::b1) +
-                              at(R::b1, R::b1, R::a1)) +
-                     R::w2 * (at(R::a2, R::b2, R::b2) + at(R::b2, R::a2, R::b2) +
-                              at(R::b2, R::b2, R::a2));
+  const double sum =
+      R::w0 * at(third, third, third) +
+      R::w1 * (at(R::a1, R::b1, R::b1) + at(R::b1, R::a1, R::b1) + at(R::b1, R::b1, R::a1)) +
+      R::w2 * (at(R::a2, R::b2, R::b2) + at(R::b2, R::a2, R::b2) + at(R::b2, R::b2, R::a2));
   return area * sum;
 }
 
@@ -65,12 +66,14 @@ inline double integrate_distance(const Vec3& a, const Vec3& b, const Vec3& c,
   while (top > 0) {
     const Piece p = stack[--top];
     const double area = 0.5 * (p.b - p.a).cross(p.c - p.a).norm();
+    // Diameter bound 2 s and distance bound |g| - s from the centroid g and the largest
+    // centroid-to-corner distance s; 2 s <= k (|g| - s) is tested squared, without roots.
     const Vec3 g = (p.a + p.b + p.c) / 3.0;
-    const double spread =
-        std::sqrt(std::max({(p.a - g).squaredNorm(), (p.b - g).squaredNorm(),
-                            (p.c - g).squaredNorm()}));
-    const double near = g.norm() - spread;
-    if (p.depth >= distance_quadrature_depth || 2.0 * spread <= distance_quadrature_ratio * near) {
+    const double spread_sq =
+        std::max({(p.a - g).squaredNorm(), (p.b - g).squaredNorm(), (p.c - g).squaredNorm()});
+    constexpr double k = distance_quadrature_ratio;
+    const bool small = (2.0 + k) * (2.0 + k) * spread_sq <= k * k * g.squaredNorm();
+    if (small || p.depth >= distance_quadrature_depth) {
       total += distance_rule(p.a, p.b, p.c, area);
       continue;
     }

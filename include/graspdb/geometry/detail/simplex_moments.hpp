@@ -30,19 +30,19 @@ inline Mat3 corner_outer_sum(const Vec3& a, const Vec3& b, const Vec3& c) noexce
 /// The complete homogeneous symmetric cubic in three variables: the sum of every monomial of
 /// degree 3, each with coefficient 1.
 inline double complete_cubic(double x, double y, double z) noexcept {
-  return x * x * x + y * y * y + z * z * z + x * x * (y + z) + y * y * (x + z) +
-         z * z * (x + y) + x * y * z;
+  return x * x * x + y * y * y + z * z * z + x * x * (y + z) + y * y * (x + z) + z * z * (x + y) +
+         x * y * z;
 }
 
 /// Running sums of the volume and surface moments of a mesh, about a reference point chosen by
 /// the caller (subtracted from the corners first, to keep the sums well conditioned).
 struct MomentSums {
-  double six_volume = 0.0;                  // sum of det[a b c]
-  Vec3 volume_first = Vec3::Zero();         // sum of det * s      (= 24 * integral x dV)
-  Mat3 volume_second = Mat3::Zero();        // sum of det * outer  (= 120 * integral x x^T dV)
-  double twice_area = 0.0;                  // sum of |(b - a) x (c - a)|
-  Vec3 area_first = Vec3::Zero();           // sum of 2A * s       (= 6 * integral x dA)
-  Mat3 area_second = Mat3::Zero();          // sum of 2A * outer   (= 24 * integral x x^T dA)
+  double six_volume = 0.0;            // sum of det[a b c]
+  Vec3 volume_first = Vec3::Zero();   // sum of det * s      (= 24 * integral x dV)
+  Mat3 volume_second = Mat3::Zero();  // sum of det * outer  (= 120 * integral x x^T dV)
+  double twice_area = 0.0;            // sum of |(b - a) x (c - a)|
+  Vec3 area_first = Vec3::Zero();     // sum of 2A * s       (= 6 * integral x dA)
+  Mat3 area_second = Mat3::Zero();    // sum of 2A * outer   (= 24 * integral x x^T dA)
 
   void add(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
     const Vec3 s = a + b + c;
