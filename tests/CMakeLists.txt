@@ -5,7 +5,7 @@ include(GoogleTest)
 # module's tests are built only from its own folder. Every folder mirrors include/graspdb/.
 file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz support data CMakeLists.txt)
+list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz support data cli CMakeLists.txt)
 foreach(module IN LISTS GRASPDB_TEST_MODULES)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     continue()
@@ -34,3 +34,7 @@ add_test(NAME downstream.find_package
            -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream.find_package PROPERTIES LABELS downstream)
+
+if(TARGET graspdb_cli)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,15 @@
+#pragma once
+// The `graspdb` subcommands. Each takes the words after its name and returns the exit status;
+// it throws UsageError (exit 2) or graspdb::Error (exit 1), which main() reports.
+
+#include <string>
+#include <vector>
+
+namespace graspdb::cli {
+
+using Words = std::vector<std::string>;
+
+int run_demo(const Words& words);
+int run_massprops(const Words& words);
+
+}  // namespace graspdb::cli

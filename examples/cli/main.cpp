@@ -1,0 +1,66 @@
+// graspdb: the command-line front end of the toolkit (DESIGN.md section 5). Exit status 0 on
+// success, 2 on bad usage, 1 on bad input, with a one-line reason on stderr.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "graspdb/core/error.hpp"
+
+namespace {
+
+struct Subcommand {
+  std::string_view name;
+  std::string_view usage;
+  int (*run)(const graspdb::cli::Words&);
+};
+
+constexpr Subcommand subcommands[] = {
+    {"demo", "demo [--json]", graspdb::cli::run_demo},
+    {"massprops", "massprops MESH [--scale S] [--json]", graspdb::cli::run_massprops},
+};
+
+void print_usage(std::FILE* stream) {
+  std::fprintf(stream, "usage: graspdb SUBCOMMAND [ARGS] [--json]\n\nsubcommands:\n");
+  for (const Subcommand& s : subcommands) {
+    std::fprintf(stream, "  graspdb %.*s\n", static_cast<int>(s.usage.size()), s.usage.data());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string_view name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(stdout);
+    return 0;
+  }
+  const graspdb::cli::Words words(argv + 2, argv + argc);
+  for (const Subcommand& s : subcommands) {
+    if (s.name != name) continue;
+    try {
+      return s.run(words);
+    } catch (const graspdb::cli::UsageError& e) {
+      std::fprintf(stderr, "graspdb %s: %s\nusage: graspdb %.*s\n", argv[1], e.what(),
+                   static_cast<int>(s.usage.size()), s.usage.data());
+      return 2;
+    } catch (const graspdb::Error& e) {
+      std::fprintf(stderr, "graspdb %s: %s\n", argv[1], e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "graspdb %s: %s\n", argv[1], e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "graspdb: unknown subcommand '%s'\n", argv[1]);
+  print_usage(stderr);
+  return 2;
+}

@@ -1,0 +1,42 @@
+// graspdb massprops MESH [--scale S] [--json]: the mass properties the database stores for a
+// model (DESIGN.md section 5).
+
+#include <cstdio>
+#include <string>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+#include "mesh_report.hpp"
+#include "graspdb/geometry/io/load_mesh.hpp"
+#include "graspdb/geometry/mass_properties.hpp"
+#include "graspdb/geometry/transform.hpp"
+
+namespace graspdb::cli {
+
+int run_massprops(const Words& words) {
+  const Arguments args(words, {"--scale"}, {});
+  args.expect_positionals(1);
+  const std::string path = args.positional(0, "MESH");
+  const double scale = args.number("--scale", 1.0);
+  if (!(scale > 0.0)) throw UsageError("--scale must be positive");
+
+  TriMesh mesh = load_mesh(path);
+  if (scale != 1.0) mesh = scaled_about_center_of_mass(mesh, scale);
+  const MassProperties props = mass_properties(mesh);
+
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("mesh", path).field("scale", scale);
+    write_mass_properties(json, mesh, props);
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("%s (scale %g)\n", path.c_str(), scale);
+    print_mass_properties(mesh, props);
+  }
+  return 0;
+}
+
+}  // namespace graspdb::cli
