@@ -34,12 +34,19 @@ std::vector<std::filesystem::path> bundled_meshes(const std::filesystem::path& d
   return meshes;
 }
 
+/// The bundled data: the source tree's when it is there, else the installed copy.
+std::filesystem::path default_data_dir() {
+  const std::filesystem::path source = GRASPDB_EXAMPLES_DATA_DIR;
+  return std::filesystem::is_directory(source) ? source
+                                               : std::filesystem::path(GRASPDB_INSTALLED_DATA_DIR);
+}
+
 }  // namespace
 
 int run_demo(const Words& words) {
   const Arguments args(words, {"--data"}, {});
   args.expect_positionals(0);
-  const std::filesystem::path data = args.value("--data").value_or(GRASPDB_EXAMPLES_DATA_DIR);
+  const std::filesystem::path data = args.value("--data").value_or(default_data_dir().string());
 
   JsonWriter json;
   json.begin_object().key("meshes").begin_array();
