@@ -37,8 +37,8 @@ inline bool starts_with_solid(std::span<const char> bytes) {
 }
 
 /// Whether the file reads as ASCII STL: "solid" with its name on the first line, followed by
-/// "facet" or "endsolid" (or nothing). A binary header that starts with "solid" is followed
-/// by binary records instead.
+/// "facet" or "endsolid". A binary header that starts with "solid" is followed by binary
+/// records instead.
 inline bool looks_like_ascii_stl(std::span<const char> bytes) {
   if (!starts_with_solid(bytes)) return false;
   static const std::string no_name;
@@ -48,7 +48,7 @@ inline bool looks_like_ascii_stl(std::span<const char> bytes) {
   c.skip_line();
   c.skip_space();
   const std::string_view next = c.word();
-  return c.at_end() || equals_ignoring_case(next, "facet") ||
+  return equals_ignoring_case(next, "facet") ||
          equals_ignoring_case(next, "endsolid");
 }
 
