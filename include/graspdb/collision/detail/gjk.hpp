@@ -108,8 +108,9 @@ inline void gjk_triangle(GjkSimplex& s) noexcept {
 }
 
 /// Closest point of tetrahedron v0..v3 to the origin; returns false when the origin lies
-/// inside it (the sets overlap). Faces the origin is outside of (or the faces of a flat
-/// tetrahedron) compete as triangles.
+/// inside it (the sets overlap). Faces the origin is outside of compete as triangles; when
+/// the tetrahedron is flat to within rounding (its fourth corner less than 1e-9 of its
+/// distance above a face's plane), every face does.
 inline bool gjk_tetrahedron(GjkSimplex& s) noexcept {
   constexpr std::array<std::array<int, 4>, 4> faces{{
       {0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 3, 2, 0}}};  // three corners, then opposite
@@ -119,9 +120,12 @@ inline bool gjk_tetrahedron(GjkSimplex& s) noexcept {
   for (const auto& f : faces) {
     const Vec3& a = s.v[f[0]].w;
     const Vec3 n = (s.v[f[1]].w - a).cross(s.v[f[2]].w - a);
+    const Vec3 to_opposite = s.v[f[3]].w - a;
     const double side_origin = -n.dot(a);
-    const double side_opposite = n.dot(s.v[f[3]].w - a);
-    if (side_origin * side_opposite < 0.0 || side_opposite == 0.0) {
+    const double side_opposite = n.dot(to_opposite);
+    // A (nearly) flat tetrahedron has no trustworthy sides: every face competes.
+    const bool flat = std::abs(side_opposite) <= 1e-9 * n.norm() * to_opposite.norm();
+    if (flat || side_origin * side_opposite < 0.0) {
       outside_any = true;
       GjkSimplex t;
       t.v[0] = s.v[f[0]];
