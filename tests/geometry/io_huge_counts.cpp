@@ -25,8 +25,12 @@ void* operator new(std::size_t size) {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #endif
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
@@ -65,7 +69,8 @@ TEST(HugeCounts, OffHeaderWithBillionsOfVerticesAndFaces) {
   const std::string text = "OFF\n4000000000 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   EXPECT_LT(largest_allocation_before_error([&] { parse_off(bytes_of(text), "huge.off"); }), small);
   const std::string faces = "OFF\n3 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-  EXPECT_LT(largest_allocation_before_error([&] { parse_off(bytes_of(faces), "huge.off"); }), small);
+  EXPECT_LT(largest_allocation_before_error([&] { parse_off(bytes_of(faces), "huge.off"); }),
+            small);
 }
 
 TEST(HugeCounts, PlyHeaderWithBillionsOfVerticesInEachEncoding) {
@@ -73,7 +78,8 @@ TEST(HugeCounts, PlyHeaderWithBillionsOfVerticesInEachEncoding) {
     const std::string text = std::string("ply\nformat ") + format +
                              " 1.0\nelement vertex 4294967295\nproperty float x\n"
                              "property float y\nproperty float z\nend_header\n0 0 0 1 0 0\n";
-    EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(text), "huge.ply"); }), small)
+    EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(text), "huge.ply"); }),
+              small)
         << format;
   }
 }
@@ -83,18 +89,21 @@ TEST(HugeCounts, PlyHeaderWithBillionsOfFacesOrSkippedElements) {
       "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
       "property float y\nproperty float z\nelement face 4294967295\n"
       "property list uchar int vertex_indices\nend_header\n0123456789abcdef";
-  EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(faces), "huge.ply"); }), small);
+  EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(faces), "huge.ply"); }),
+            small);
   const std::string edges =
       "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
       "property float z\nelement edge 18446744073709551615\nproperty int a\nend_header\n1 2 3\n";
-  EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(edges), "huge.ply"); }), small);
+  EXPECT_LT(largest_allocation_before_error([&] { parse_ply(bytes_of(edges), "huge.ply"); }),
+            small);
 }
 
 TEST(HugeCounts, BinaryStlWithBillionsOfTriangles) {
   std::string bytes(84, '\0');
   bytes[80] = bytes[81] = bytes[82] = bytes[83] = '\xff';
   bytes += std::string(50, '\0');
-  EXPECT_LT(largest_allocation_before_error([&] { parse_stl(bytes_of(bytes), "huge.stl"); }), small);
+  EXPECT_LT(largest_allocation_before_error([&] { parse_stl(bytes_of(bytes), "huge.stl"); }),
+            small);
 }
 
 TEST(HugeCounts, AssimpOutOfMemoryOffThroughLoadMesh) {

@@ -16,7 +16,9 @@ namespace {
 using test::bytes_of;
 using test::throws_error;
 
-std::optional<MeshFormat> detect(std::string_view text) { return detect_mesh_format(bytes_of(text)); }
+std::optional<MeshFormat> detect(std::string_view text) {
+  return detect_mesh_format(bytes_of(text));
+}
 
 // An outward-oriented tetrahedron whose vertices are numbered in the order its triangles
 // first use them, as STL welding numbers them, so that every format reproduces it exactly.
@@ -84,7 +86,8 @@ TEST(ParseMesh, ContentBeatsAMisleadingExtension) {
 }
 
 TEST(ParseMesh, ExtensionDecidesWhenTheContentCannot) {
-  const TriMesh mesh = parse_mesh(bytes_of("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "headerless.off");
+  const TriMesh mesh =
+      parse_mesh(bytes_of("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "headerless.off");
   EXPECT_EQ(mesh.triangles.size(), 1u);
 }
 
@@ -109,8 +112,8 @@ TEST(ParseMesh, UndecidableInputIsRefused) {
 }
 
 TEST(ParseMesh, EmptyInputIsRefused) {
-  EXPECT_TRUE(throws_error([] { parse_mesh(bytes_of(""), "x.ply"); }, "x.ply", "byte 0",
-                           "empty file"));
+  EXPECT_TRUE(
+      throws_error([] { parse_mesh(bytes_of(""), "x.ply"); }, "x.ply", "byte 0", "empty file"));
 }
 
 TEST(LoadMesh, ReadsEveryBundledFormatFile) {

@@ -16,7 +16,9 @@ namespace {
 using test::bytes_of;
 using test::throws_error;
 
-TriMesh obj(std::string_view text) { return parse_obj(bytes_of(text), "mem.obj"); }
+TriMesh obj(std::string_view text) {
+  return parse_obj(bytes_of(text), "mem.obj");
+}
 
 constexpr std::string_view triangle_vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
@@ -57,7 +59,8 @@ TEST(ObjRead, AllFourReferenceFormsNameTheSameVertices) {
 
 TEST(ObjRead, NegativeIndicesCountBackFromTheLastVertexRead) {
   // At the first face 3 vertices exist: -1 is vertex 3 (0-based 2). At the second, 4 exist.
-  const TriMesh mesh = obj(std::string(triangle_vertices) + "f -3 -2 -1\nv 1 1 0\nf -1 -3 -2/5/7\n");
+  const TriMesh mesh =
+      obj(std::string(triangle_vertices) + "f -3 -2 -1\nv 1 1 0\nf -1 -3 -2/5/7\n");
   ASSERT_EQ(mesh.triangles.size(), 2u);
   EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
   EXPECT_EQ(mesh.triangles[1], (Triangle{3, 1, 2}));
@@ -72,11 +75,11 @@ TEST(ObjRead, PolygonsBecomeFansFromTheirFirstVertex) {
 }
 
 TEST(ObjRead, OtherStatementsAreSkipped) {
-  const TriMesh mesh = obj(
-      "mtllib box.mtl\no box\ng side front\ns off\nusemtl red paint\n" +
-      std::string(triangle_vertices) +
-      "vt 0.5 0.5\nvn 0 0 1\nvp 0.1 0.2\nl 1 2\np 3\ncstype bezier\ndeg 3\nc_interp on\n"
-      "f 1 2 3\ns 1\nend\n");
+  const TriMesh mesh =
+      obj("mtllib box.mtl\no box\ng side front\ns off\nusemtl red paint\n" +
+          std::string(triangle_vertices) +
+          "vt 0.5 0.5\nvn 0 0 1\nvp 0.1 0.2\nl 1 2\np 3\ncstype bezier\ndeg 3\nc_interp on\n"
+          "f 1 2 3\ns 1\nend\n");
   EXPECT_EQ(mesh.vertices.size(), 3u);
   EXPECT_EQ(mesh.triangles.size(), 1u);
 }
@@ -123,8 +126,8 @@ TEST(ObjErrors, AssimpMalformedIndexBeyondTheVerticesIsLocated) {
 
 TEST(ObjErrors, AssimpMalformedEmptyFaceIsLocated) {
   const auto path = test::mesh_file("assimp_malformed2.obj");
-  EXPECT_TRUE(throws_error([&] { read_obj(path); }, path.string(), "line 23",
-                           "face has 0 vertices"));
+  EXPECT_TRUE(
+      throws_error([&] { read_obj(path); }, path.string(), "line 23", "face has 0 vertices"));
 }
 
 TEST(ObjErrors, IndexZeroIsRefused) {
@@ -133,13 +136,13 @@ TEST(ObjErrors, IndexZeroIsRefused) {
 }
 
 TEST(ObjErrors, RelativeIndexBeforeTheFirstVertexIsRefused) {
-  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f -4 1 2\n"); },
-                           "mem.obj", "line 4", "vertex index -4 refers to no vertex"));
+  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f -4 1 2\n"); }, "mem.obj",
+                           "line 4", "vertex index -4 refers to no vertex"));
 }
 
 TEST(ObjErrors, ForwardReferencesAreRefused) {
-  EXPECT_TRUE(throws_error([] { obj("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"); }, "mem.obj",
-                           "line 3", "vertex index 3 refers to no vertex (2 defined so far)"));
+  EXPECT_TRUE(throws_error([] { obj("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"); }, "mem.obj", "line 3",
+                           "vertex index 3 refers to no vertex (2 defined so far)"));
 }
 
 TEST(ObjErrors, FacesNeedThreeVertices) {
@@ -148,26 +151,26 @@ TEST(ObjErrors, FacesNeedThreeVertices) {
 }
 
 TEST(ObjErrors, MalformedReferencesAreQuoted) {
-  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2/x 3\n"); },
-                           "mem.obj", "line 4", "expected a texture coordinate index, found 'x'"));
-  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2// 3\n"); },
-                           "mem.obj", "line 4", "expected a normal index"));
-  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2.5 3\n"); },
-                           "mem.obj", "line 4", "found '2.5'"));
+  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2/x 3\n"); }, "mem.obj",
+                           "line 4", "expected a texture coordinate index, found 'x'"));
+  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2// 3\n"); }, "mem.obj",
+                           "line 4", "expected a normal index"));
+  EXPECT_TRUE(throws_error([] { obj(std::string(triangle_vertices) + "f 1 2.5 3\n"); }, "mem.obj",
+                           "line 4", "found '2.5'"));
 }
 
 TEST(ObjErrors, VerticesNeedThreeFiniteCoordinates) {
   EXPECT_TRUE(throws_error([] { obj("v 0 0 0\nv 1 0\n"); }, "mem.obj", "line 2",
                            "expected 3 vertex coordinates, found end of line"));
-  EXPECT_TRUE(throws_error([] { obj("v 0 0 0\n\nv 1 inf 0\n"); }, "mem.obj", "line 3",
-                           "NaN or infinite"));
+  EXPECT_TRUE(
+      throws_error([] { obj("v 0 0 0\n\nv 1 inf 0\n"); }, "mem.obj", "line 3", "NaN or infinite"));
   EXPECT_TRUE(throws_error([] { obj("v 0 0 NaN\n"); }, "mem.obj", "line 1", "NaN or infinite"));
 }
 
 TEST(ObjErrors, MalformedNumberFromAssimpNumberFormatsIsQuoted) {
   // assimp's number_formats.obj writes "3.1+e2", which is no number.
-  EXPECT_TRUE(throws_error([] { obj("v 1e+2 2.e+1 3.1+e2\n"); }, "mem.obj", "line 1",
-                           "found '3.1+e2'"));
+  EXPECT_TRUE(
+      throws_error([] { obj("v 1e+2 2.e+1 3.1+e2\n"); }, "mem.obj", "line 1", "found '3.1+e2'"));
 }
 
 TEST(ObjErrors, LinesThatAreNoStatementAreRefused) {
@@ -202,7 +205,13 @@ TEST(ObjWrite, FormatIsTheDocumentedText) {
   TriMesh mesh;
   mesh.vertices = {Vec3(0, 0, 0), Vec3(1.5, 0, 0), Vec3(0, -2, 0)};
   mesh.triangles = {Triangle{0, 1, 2}};
-  EXPECT_EQ(format_obj(mesh), "v 0 0 0\nv 1.5 0 0\nv 0 -2 0\nf 1 2 3\n");
+  EXPECT_EQ(format_obj(mesh), "# written by graspdb\nv 0 0 0\nv 1.5 0 0\nv 0 -2 0\nf 1 2 3\n");
+}
+
+TEST(ObjWrite, EmptyMeshRoundTripsThroughANonEmptyFile) {
+  const std::string text = format_obj(TriMesh{});
+  EXPECT_FALSE(text.empty());
+  EXPECT_TRUE(test::same_mesh(obj(text), TriMesh{}));
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ namespace {
 using test::bytes_of;
 using test::throws_error;
 
-TriMesh off(std::string_view text) { return parse_off(bytes_of(text), "mem.off"); }
+TriMesh off(std::string_view text) {
+  return parse_off(bytes_of(text), "mem.off");
+}
 
 TEST(OffRead, AssimpCubeQuadsBecomeTwelveFanTriangles) {
   const TriMesh mesh = read_off(test::mesh_file("assimp_cube.off"));
@@ -59,9 +61,9 @@ TEST(OffRead, EdgeCountIsOptional) {
 }
 
 TEST(OffRead, CommentsAndBlankLinesMayAppearAnywhere) {
-  const TriMesh mesh = off(
-      "# made by hand\n\nOFF # keyword\n# counts next\n3 1 0 # counts\n\n"
-      "0 0 0 # first\n# between\n1 0 0\n\n0 1 0\n# faces\n3 0 1 2 # last\n# end\n\n");
+  const TriMesh mesh =
+      off("# made by hand\n\nOFF # keyword\n# counts next\n3 1 0 # counts\n\n"
+          "0 0 0 # first\n# between\n1 0 0\n\n0 1 0\n# faces\n3 0 1 2 # last\n# end\n\n");
   EXPECT_EQ(mesh.vertices[1], Vec3(1, 0, 0));
   EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
 }
@@ -73,9 +75,9 @@ TEST(OffRead, CrlfLineEndingsReadLikeLf) {
 }
 
 TEST(OffRead, PerVertexAndPerFaceColoursAreIgnored) {
-  const TriMesh mesh = off(
-      "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n"
-      "3 0 1 2 0.5 0.5 0.5 1\n");
+  const TriMesh mesh =
+      off("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n"
+          "3 0 1 2 0.5 0.5 0.5 1\n");
   EXPECT_EQ(mesh.vertices[1], Vec3(1, 0, 0));
   EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
 }
@@ -98,8 +100,9 @@ TEST(OffRead, HeaderKeywordMayBeOmitted) {
 
 TEST(OffRead, PolygonsBecomeFansFromTheirFirstVertex) {
   // A pentagon (n = 5) gives n - 2 = 3 triangles, all sharing vertex 4.
-  const TriMesh mesh = off("OFF\n5 1 0\n1 0 0\n0.3 0.9 0\n-0.8 0.6 0\n-0.8 -0.6 0\n0.3 -0.9 0\n"
-                           "5 4 0 1 2 3\n");
+  const TriMesh mesh =
+      off("OFF\n5 1 0\n1 0 0\n0.3 0.9 0\n-0.8 0.6 0\n-0.8 -0.6 0\n0.3 -0.9 0\n"
+          "5 4 0 1 2 3\n");
   ASSERT_EQ(mesh.triangles.size(), 3u);
   EXPECT_EQ(mesh.triangles[0], (Triangle{4, 0, 1}));
   EXPECT_EQ(mesh.triangles[1], (Triangle{4, 1, 2}));
@@ -137,8 +140,8 @@ TEST(OffErrors, WrongKeywordIsNotOff) {
 }
 
 TEST(OffErrors, OtherDimensionsAndBinaryOffAreRefused) {
-  EXPECT_TRUE(throws_error([] { off("4OFF\n1 0 0\n0 0 0 0\n"); }, "mem.off", "line 1",
-                           "dimension"));
+  EXPECT_TRUE(
+      throws_error([] { off("4OFF\n1 0 0\n0 0 0 0\n"); }, "mem.off", "line 1", "dimension"));
   EXPECT_TRUE(throws_error([] { off("OFF BINARY\n"); }, "mem.off", "line 1", "binary OFF"));
 }
 
@@ -153,9 +156,9 @@ TEST(OffErrors, TruncatedVerticesAreLocatedAtTheEnd) {
 }
 
 TEST(OffErrors, TruncatedFacesAreLocatedAtTheEnd) {
-  EXPECT_TRUE(throws_error(
-      [] { off("OFF\n3 2 0\n0.000 0 0\n1.000 0 0\n0.000 1 0\n3 0 1 2\n"); }, "mem.off",
-      "line 7", "truncated: the header claims 2 faces, the file holds 1"));
+  EXPECT_TRUE(throws_error([] { off("OFF\n3 2 0\n0.000 0 0\n1.000 0 0\n0.000 1 0\n3 0 1 2\n"); },
+                           "mem.off", "line 7",
+                           "truncated: the header claims 2 faces, the file holds 1"));
 }
 
 TEST(OffErrors, FacesBeyondTheCountDisagreeWithTheHeader) {
@@ -167,8 +170,8 @@ TEST(OffErrors, FacesBeyondTheCountDisagreeWithTheHeader) {
 TEST(OffErrors, IndexOutOfRangeNamesTheIndexAndLine) {
   EXPECT_TRUE(throws_error([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"); }, "mem.off",
                            "line 6", "vertex index 3 out of range (3 vertices)"));
-  EXPECT_TRUE(throws_error([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"); },
-                           "mem.off", "line 6", "vertex index -1 out of range"));
+  EXPECT_TRUE(throws_error([] { off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"); }, "mem.off",
+                           "line 6", "vertex index -1 out of range"));
 }
 
 TEST(OffErrors, FacesNeedThreeVertices) {
@@ -189,10 +192,10 @@ TEST(OffErrors, AssimpInvalidOffClaimsMoreThanItHolds) {
 }
 
 TEST(OffErrors, NanAndInfiniteCoordinatesAreRefused) {
-  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 nan 0\n0 1 0\n"); }, "mem.off",
-                           "line 4", "NaN or infinite"));
-  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 -inf\n"); }, "mem.off",
-                           "line 5", "NaN or infinite"));
+  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 nan 0\n0 1 0\n"); }, "mem.off", "line 4",
+                           "NaN or infinite"));
+  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 -inf\n"); }, "mem.off", "line 5",
+                           "NaN or infinite"));
   EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 1e999\n"); }, "mem.off",
                            "line 5", "out of range"));
 }
@@ -200,8 +203,8 @@ TEST(OffErrors, NanAndInfiniteCoordinatesAreRefused) {
 TEST(OffErrors, MalformedNumbersAreQuoted) {
   EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0 0 0\n1 0.0.1 0\n0 1 0\n"); }, "mem.off",
                            "line 4", "expected a vertex coordinate, found '0.0.1'"));
-  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0.0 0.0 0.0\n1 0\n0 1 0\n"); }, "mem.off", "line 4",
-                           "expected 3 vertex coordinates, found end of line"));
+  EXPECT_TRUE(throws_error([] { off("OFF\n3 0 0\n0.0 0.0 0.0\n1 0\n0 1 0\n"); }, "mem.off",
+                           "line 4", "expected 3 vertex coordinates, found end of line"));
 }
 
 TEST(OffErrors, VertexCountBeyondThirtyTwoBitIndicesIsRefused) {

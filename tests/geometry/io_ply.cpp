@@ -20,7 +20,9 @@ namespace {
 using test::bytes_of;
 using test::throws_error;
 
-TriMesh ply(std::string_view text) { return parse_ply(bytes_of(text), "mem.ply"); }
+TriMesh ply(std::string_view text) {
+  return parse_ply(bytes_of(text), "mem.ply");
+}
 
 // Appends binary scalars in the given byte order.
 struct Body {
@@ -66,8 +68,8 @@ TEST(PlyRead, AssimpBinaryCubeIsAClosedUnitCube) {
 TEST(PlyRead, EveryScalarTypeAndBothNamesReadAsCoordinates) {
   // x as char/int8 (-3), y as ushort/uint16 (65535), z as double/float64 (0.1) and the other
   // five types as skipped properties, in every encoding.
-  for (PlyEncoding encoding : {PlyEncoding::ascii, PlyEncoding::binary_little_endian,
-                               PlyEncoding::binary_big_endian}) {
+  for (PlyEncoding encoding :
+       {PlyEncoding::ascii, PlyEncoding::binary_little_endian, PlyEncoding::binary_big_endian}) {
     for (bool new_names : {false, true}) {
       std::string text = std::string("ply\n") + format_line(encoding) + "element vertex 1\n";
       text += new_names ? "property uint8 a\nproperty int8 x\nproperty int16 b\nproperty uint16 y\n"
@@ -94,10 +96,10 @@ TEST(PlyRead, EveryScalarTypeAndBothNamesReadAsCoordinates) {
 }
 
 TEST(PlyRead, PropertiesMayComeInAnyOrder) {
-  const TriMesh mesh = ply(
-      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float nx\nproperty float z\n"
-      "property uchar red\nproperty float y\nproperty float x\nend_header\n"
-      "0 3 255 2 1\n0 6 0 5 4\n");
+  const TriMesh mesh =
+      ply("ply\nformat ascii 1.0\nelement vertex 2\nproperty float nx\nproperty float z\n"
+          "property uchar red\nproperty float y\nproperty float x\nend_header\n"
+          "0 3 255 2 1\n0 6 0 5 4\n");
   EXPECT_EQ(mesh.vertices[0], Vec3(1, 2, 3));
   EXPECT_EQ(mesh.vertices[1], Vec3(4, 5, 6));
 }
@@ -133,8 +135,8 @@ TEST(PlyRead, OtherElementsListsAndPropertiesAreSkippedInEveryEncoding) {
       "element face 1\nproperty uchar flags\nproperty list uchar float texcoord\n"
       "property list uchar uint vertex_indices\nproperty int id\n"
       "element edge 2\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-  for (PlyEncoding encoding : {PlyEncoding::ascii, PlyEncoding::binary_little_endian,
-                               PlyEncoding::binary_big_endian}) {
+  for (PlyEncoding encoding :
+       {PlyEncoding::ascii, PlyEncoding::binary_little_endian, PlyEncoding::binary_big_endian}) {
     std::string text = std::string("ply\n") + format_line(encoding) + header;
     if (encoding == PlyEncoding::ascii) {
       text +=
@@ -165,35 +167,35 @@ TEST(PlyRead, OtherElementsListsAndPropertiesAreSkippedInEveryEncoding) {
 }
 
 TEST(PlyRead, FaceElementMayPrecedeTheVertices) {
-  const TriMesh mesh = ply(
-      "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
-      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
-      "3 2 1 0\n0 0 0\n1 0 0\n0 1 0\n");
+  const TriMesh mesh =
+      ply("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+          "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+          "3 2 1 0\n0 0 0\n1 0 0\n0 1 0\n");
   EXPECT_EQ(mesh.triangles[0], (Triangle{2, 1, 0}));
   EXPECT_EQ(mesh.vertices[2], Vec3(0, 1, 0));
 }
 
 TEST(PlyRead, WithoutAFaceElementItIsAPointCloud) {
-  const TriMesh mesh = ply(
-      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-      "property float z\nproperty uchar red\nend_header\n1 2 3 255\n4 5 6 0\n");
+  const TriMesh mesh =
+      ply("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+          "property float z\nproperty uchar red\nend_header\n1 2 3 255\n4 5 6 0\n");
   EXPECT_EQ(mesh.vertices.size(), 2u);
   EXPECT_TRUE(mesh.triangles.empty());
 }
 
 TEST(PlyRead, CrlfHeaderAndAsciiBodyReadLikeLf) {
-  const TriMesh mesh = ply(
-      "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\n"
-      "property float z\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\n"
-      "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  const TriMesh mesh =
+      ply("ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\n"
+          "property float z\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\n"
+          "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
   EXPECT_EQ(mesh.triangles.size(), 1u);
 }
 
 TEST(PlyRead, AsciiValuesMaySpreadOverLines) {
-  const TriMesh mesh = ply(
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-      "0 0 0 1 0\n0 0 1 0\n3\n0 1\n2\n");
+  const TriMesh mesh =
+      ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+          "0 0 0 1 0\n0 0 1 0\n3\n0 1\n2\n");
   EXPECT_EQ(mesh.vertices[1], Vec3(1, 0, 0));
   EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
 }
@@ -233,8 +235,8 @@ TEST(PlyErrors, MissingFileCannotBeOpened) {
 }
 
 TEST(PlyErrors, MagicLineIsRequired) {
-  EXPECT_TRUE(throws_error([] { ply("plyx\nformat ascii 1.0\nend_header\n"); }, "mem.ply",
-                           "line 1", "not a PLY file"));
+  EXPECT_TRUE(throws_error([] { ply("plyx\nformat ascii 1.0\nend_header\n"); }, "mem.ply", "line 1",
+                           "not a PLY file"));
 }
 
 TEST(PlyErrors, HeaderWithoutEndHeaderIsTruncated) {
@@ -245,45 +247,59 @@ TEST(PlyErrors, HeaderWithoutEndHeaderIsTruncated) {
 TEST(PlyErrors, MalformedHeaderLinesAreLocated) {
   EXPECT_TRUE(throws_error([] { ply("ply\nformat utf8 1.0\nend_header\n"); }, "mem.ply", "line 2",
                            "unknown encoding 'utf8'"));
-  EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\n"); },
-                           "mem.ply", "line 4", "unknown property type 'half'"));
+  EXPECT_TRUE(
+      throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\n"); },
+                   "mem.ply", "line 4", "unknown property type 'half'"));
   EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nproperty float x\nend_header\n"); },
                            "mem.ply", "line 3", "before any element"));
   EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex -1\nend_header\n"); },
                            "mem.ply", "line 3", "not a non-negative integer"));
+  EXPECT_TRUE(
+      throws_error([] { ply("ply\nformat ascii 1.0\nCreated by Blender3D 247\nend_header\n"); },
+                   "mem.ply", "line 3", "unknown header keyword 'Created'"));
+  EXPECT_TRUE(throws_error([] { ply("ply\nelement vertex 0\nend_header\n"); }, "mem.ply", "line 3",
+                           "no 'format' line"));
   EXPECT_TRUE(throws_error(
-      [] { ply("ply\nformat ascii 1.0\nCreated by Blender3D 247\nend_header\n"); }, "mem.ply",
-      "line 3", "unknown header keyword 'Created'"));
-  EXPECT_TRUE(throws_error([] { ply("ply\nelement vertex 0\nend_header\n"); }, "mem.ply",
-                           "line 3", "no 'format' line"));
-  EXPECT_TRUE(throws_error(
-      [] { ply("ply\nformat ascii 1.0\nelement face 0\nproperty list float int vertex_indices\n"); },
+      [] {
+        ply("ply\nformat ascii 1.0\nelement face 0\nproperty list float int vertex_indices\n");
+      },
       "mem.ply", "line 4", "count type must be an integer type"));
 }
 
 TEST(PlyErrors, MeshRolesMustBePresentAndWellTyped) {
-  EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement face 0\n"
-                                    "property list uchar int vertex_indices\nend_header\n"); },
-                           "mem.ply", "line 5", "no 'vertex' element"));
-  EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                                    "property float y\nend_header\n"); },
-                           "mem.ply", "line 3", "no property 'z'"));
-  EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                                    "property float y\nproperty float z\nelement face 0\n"
-                                    "property list uchar float vertex_indices\nend_header\n"); },
-                           "mem.ply", "line 7", "integer type"));
-  EXPECT_TRUE(throws_error([] { ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                                    "property float y\nproperty float z\nelement face 0\n"
-                                    "property uchar flags\nend_header\n"); },
-                           "mem.ply", "line 7", "no 'vertex_indices' list"));
+  EXPECT_TRUE(throws_error(
+      [] {
+        ply("ply\nformat ascii 1.0\nelement face 0\n"
+            "property list uchar int vertex_indices\nend_header\n");
+      },
+      "mem.ply", "line 5", "no 'vertex' element"));
+  EXPECT_TRUE(throws_error(
+      [] {
+        ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+            "property float y\nend_header\n");
+      },
+      "mem.ply", "line 3", "no property 'z'"));
+  EXPECT_TRUE(throws_error(
+      [] {
+        ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+            "property float y\nproperty float z\nelement face 0\n"
+            "property list uchar float vertex_indices\nend_header\n");
+      },
+      "mem.ply", "line 7", "integer type"));
+  EXPECT_TRUE(throws_error(
+      [] {
+        ply("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+            "property float y\nproperty float z\nelement face 0\n"
+            "property uchar flags\nend_header\n");
+      },
+      "mem.ply", "line 7", "no 'vertex_indices' list"));
 }
 
 TEST(PlyErrors, TruncatedBodiesAreLocated) {
   // Blank padding keeps the body as long as the smallest face needs, so the reader itself
   // meets the missing index at the end of the file (line 15).
-  EXPECT_TRUE(throws_error([] { ply(ascii_ply("0 0 0\n1 0 0\n0 1 0\n3 0 1\n   \n")); },
-                           "mem.ply", "line 15",
-                           "truncated: property 'vertex_indices' of face 0 of 1"));
+  EXPECT_TRUE(throws_error([] { ply(ascii_ply("0 0 0\n1 0 0\n0 1 0\n3 0 1\n   \n")); }, "mem.ply",
+                           "line 15", "truncated: property 'vertex_indices' of face 0 of 1"));
   // The header is 169 bytes, then 36 bytes of vertices: the face's count is at byte 205 and
   // its 4 indices would need 16 bytes from 206; 12 are there.
   std::string binary = binary_triangle_ply(4, 3);
@@ -294,8 +310,8 @@ TEST(PlyErrors, TruncatedBodiesAreLocated) {
 TEST(PlyErrors, DataAfterTheLastElementDisagreesWithTheCounts) {
   EXPECT_TRUE(throws_error([] { ply(ascii_ply("0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n")); },
                            "mem.ply", "line 14", "counts disagree"));
-  EXPECT_TRUE(throws_error([] { ply(binary_triangle_ply(3, 2) + "junk"); }, "mem.ply",
-                           "byte 218", "4 bytes after the last element"));
+  EXPECT_TRUE(throws_error([] { ply(binary_triangle_ply(3, 2) + "junk"); }, "mem.ply", "byte 218",
+                           "4 bytes after the last element"));
 }
 
 TEST(PlyErrors, IndicesOutOfRangeAreLocated) {
@@ -307,8 +323,8 @@ TEST(PlyErrors, IndicesOutOfRangeAreLocated) {
 
 TEST(PlyErrors, FacesNeedThreeVertices) {
   // Padding keeps each body as long as the smallest valid face needs.
-  EXPECT_TRUE(throws_error([] { ply(ascii_ply("0 0 0\n1 0 0\n0 1 0\n2 0 1\n\n\n")); },
-                           "mem.ply", "line 13", "face 0 has 2 vertices"));
+  EXPECT_TRUE(throws_error([] { ply(ascii_ply("0 0 0\n1 0 0\n0 1 0\n2 0 1\n\n\n")); }, "mem.ply",
+                           "line 13", "face 0 has 2 vertices"));
   EXPECT_TRUE(throws_error([] { ply(binary_triangle_ply(0, 0) + std::string(12, '\0')); },
                            "mem.ply", "byte 205", "face 0 has 0 vertices"));
 }
@@ -323,13 +339,15 @@ TEST(PlyErrors, NanCoordinatesAreLocated) {
 }
 
 TEST(PlyErrors, NegativeListCountIsRefused) {
-  std::string text = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
-                     "property float y\nproperty float z\nelement face 1\n"
-                     "property list char int vertex_indices\nend_header\n";
+  std::string text =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list char int vertex_indices\nend_header\n";
   Body b;
   b.put(std::int8_t{-1});
   for (int i = 0; i < 3; ++i) b.put(0);
-  EXPECT_TRUE(throws_error([&] { ply(text + b.bytes); }, "mem.ply", "byte 168", "negative list count"));
+  EXPECT_TRUE(
+      throws_error([&] { ply(text + b.bytes); }, "mem.ply", "byte 168", "negative list count"));
 }
 
 TEST(PlyErrors, BillionsOfElementsAreRefusedBeforeReading) {
@@ -378,7 +396,8 @@ TEST_P(PlyRoundTrip, ReproducesEveryDoubleExactly) {
 
 TEST_P(PlyRoundTrip, FileRoundTripReproducesTheMesh) {
   const TriMesh mesh = make_torus(2.0, 0.5, 16, 8);
-  const auto path = test::temp_file(std::string("round_trip_") + ply_format_keyword(GetParam()) + ".ply");
+  const auto path =
+      test::temp_file(std::string("round_trip_") + ply_format_keyword(GetParam()) + ".ply");
   write_ply(mesh, path, GetParam());
   EXPECT_TRUE(test::same_mesh(read_ply(path), mesh));
   std::filesystem::remove(path);
@@ -387,7 +406,9 @@ TEST_P(PlyRoundTrip, FileRoundTripReproducesTheMesh) {
 INSTANTIATE_TEST_SUITE_P(AllEncodings, PlyRoundTrip,
                          ::testing::Values(PlyEncoding::ascii, PlyEncoding::binary_little_endian,
                                            PlyEncoding::binary_big_endian),
-                         [](const auto& info) { return std::string(ply_format_keyword(info.param)); });
+                         [](const auto& info) {
+                           return std::string(ply_format_keyword(info.param));
+                         });
 
 TEST(PlyWrite, BinaryLayoutIsDoublesThenUcharUintLists) {
   TriMesh mesh;

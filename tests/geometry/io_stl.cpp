@@ -21,7 +21,9 @@ namespace {
 using test::bytes_of;
 using test::throws_error;
 
-TriMesh stl(std::string_view text) { return parse_stl(bytes_of(text), "mem.stl"); }
+TriMesh stl(std::string_view text) {
+  return parse_stl(bytes_of(text), "mem.stl");
+}
 
 std::string facet(const char* a, const char* b, const char* c) {
   return std::string("  facet normal 0 0 1\n    outer loop\n      vertex ") + a +
@@ -88,9 +90,9 @@ TEST(StlAscii, EmptySolidGivesAnEmptyMesh) {
 }
 
 TEST(StlAscii, KeywordsAreCaseInsensitiveAndLinesMayEndInCrlf) {
-  const TriMesh mesh = stl(
-      "SOLID X\r\nFACET NORMAL 0 0 1\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\nVertex 1 0 0\r\n"
-      "VERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\nENDSOLID X\r\n");
+  const TriMesh mesh =
+      stl("SOLID X\r\nFACET NORMAL 0 0 1\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\nVertex 1 0 0\r\n"
+          "VERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\nENDSOLID X\r\n");
   EXPECT_EQ(mesh.triangles.size(), 1u);
 }
 
@@ -102,16 +104,16 @@ TEST(StlAscii, NanNormalsAreAcceptedBecauseNormalsAreIgnored) {
 }
 
 TEST(StlAscii, ExponentNumbersAsMeshLabWritesThem) {
-  const TriMesh mesh = stl("solid m\n" +
-                           facet("2.000000e+01 2.0e+01 0.000000e+00", "-1.5e-02 0 0", "0 1 0") +
-                           "endsolid m\n");
+  const TriMesh mesh =
+      stl("solid m\n" + facet("2.000000e+01 2.0e+01 0.000000e+00", "-1.5e-02 0 0", "0 1 0") +
+          "endsolid m\n");
   EXPECT_EQ(mesh.vertices[0], Vec3(20, 20, 0));
   EXPECT_EQ(mesh.vertices[1], Vec3(-0.015, 0, 0));
 }
 
 TEST(StlBinary, RecordsAreReadAndWelded) {
-  const std::string bytes = binary_stl(
-      "binary", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, 2);
+  const std::string bytes =
+      binary_stl("binary", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, 2);
   const TriMesh mesh = parse_stl_binary(bytes_of(bytes), "mem.stl");
   ASSERT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.vertices[3], Vec3(1, 1, 0));
@@ -158,9 +160,9 @@ TEST(StlErrors, MissingFileCannotBeOpened) {
 
 TEST(StlErrors, InvalidVertexCoordinateIsQuoted) {
   // openscad-testing-data's invalidvertex.stl case.
-  EXPECT_TRUE(throws_error(
-      [] { stl("solid x\n" + facet("0 0 0", "0 0 blah", "0 0 10") + "endsolid x\n"); },
-      "mem.stl", "line 5", "expected a vertex coordinate, found 'blah'"));
+  EXPECT_TRUE(
+      throws_error([] { stl("solid x\n" + facet("0 0 0", "0 0 blah", "0 0 10") + "endsolid x\n"); },
+                   "mem.stl", "line 5", "expected a vertex coordinate, found 'blah'"));
 }
 
 TEST(StlErrors, LoopWithFourVerticesIsRefused) {
@@ -207,9 +209,9 @@ TEST(StlErrors, UnexpectedKeywordIsQuoted) {
 }
 
 TEST(StlErrors, NanCoordinatesAreRefusedInBothEncodings) {
-  EXPECT_TRUE(throws_error(
-      [] { stl("solid x\n" + facet("0 0 0", "1 nan 0", "0 1 0") + "endsolid x\n"); }, "mem.stl",
-      "line 5", "NaN or infinite"));
+  EXPECT_TRUE(
+      throws_error([] { stl("solid x\n" + facet("0 0 0", "1 nan 0", "0 1 0") + "endsolid x\n"); },
+                   "mem.stl", "line 5", "NaN or infinite"));
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::string bytes = binary_stl("b", {{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, 1);
   // Record at 84, its normal 12 bytes, corner 0 12 bytes, then corner 1's y: 84 + 24 + 4.
@@ -223,8 +225,9 @@ TEST(StlErrors, BinaryShorterThanItsHeaderIsTruncated) {
 
 TEST(StlErrors, BinaryCountThatDisagreesWithTheSizeIsRefused) {
   const std::vector<std::array<float, 3>> one{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  EXPECT_TRUE(throws_error([&] { stl(binary_stl("b", one, 2)); }, "mem.stl", "byte 80",
-                           "truncated: the header's triangle count 2 needs 184 bytes, the file has 134"));
+  EXPECT_TRUE(
+      throws_error([&] { stl(binary_stl("b", one, 2)); }, "mem.stl", "byte 80",
+                   "truncated: the header's triangle count 2 needs 184 bytes, the file has 134"));
   EXPECT_TRUE(throws_error([&] { stl(binary_stl("b", one, 0)); }, "mem.stl", "byte 80",
                            "counts disagree with the data"));
 }

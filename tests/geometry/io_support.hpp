@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <bit>
 #include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unistd.h>
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/trimesh.hpp"
@@ -18,7 +18,9 @@
 namespace graspdb::test {
 
 /// The bytes of `text`, as the parse_* functions take them.
-inline std::span<const char> bytes_of(std::string_view text) { return {text.data(), text.size()}; }
+inline std::span<const char> bytes_of(std::string_view text) {
+  return {text.data(), text.size()};
+}
 
 /// A file of tests/data/meshes.
 inline std::filesystem::path mesh_file(const std::string& name) {
@@ -70,9 +72,9 @@ inline ::testing::AssertionResult same_mesh(const TriMesh& a, const TriMesh& b) 
     for (int k = 0; k < 3; ++k) {
       if (std::bit_cast<std::uint64_t>(a.vertices[i][k]) !=
           std::bit_cast<std::uint64_t>(b.vertices[i][k])) {
-        return ::testing::AssertionFailure() << "vertex " << i << " differs: ("
-                                             << a.vertices[i].transpose() << ") vs ("
-                                             << b.vertices[i].transpose() << ")";
+        return ::testing::AssertionFailure()
+               << "vertex " << i << " differs: (" << a.vertices[i].transpose() << ") vs ("
+               << b.vertices[i].transpose() << ")";
       }
     }
   }

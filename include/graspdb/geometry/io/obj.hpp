@@ -33,12 +33,13 @@ inline TriMesh read_obj(const std::filesystem::path& path) {
   return parse_obj(detail::read_file_bytes(path), path.string());
 }
 
-/// The OBJ text of `mesh`: `v` lines in the shortest decimal form that reads back to the
-/// same double, then `f` lines with 1-based indices. `parse_obj` of it gives `mesh` back
-/// exactly. Throws `Error` if `mesh` fails `validate`.
+/// The OBJ text of `mesh`: a comment line (so that even an empty mesh is a non-empty file),
+/// `v` lines in the shortest decimal form that reads back to the same double, then `f` lines
+/// with 1-based indices. `parse_obj` of it gives `mesh` back exactly. Throws `Error` if
+/// `mesh` fails `validate`.
 inline std::string format_obj(const TriMesh& mesh) {
   validate(mesh, "format_obj");
-  std::string out;
+  std::string out = "# written by graspdb\n";
   for (const Vec3& p : mesh.vertices) {
     out += 'v';
     for (int k = 0; k < 3; ++k) {

@@ -48,8 +48,7 @@ inline bool looks_like_ascii_stl(std::span<const char> bytes) {
   c.skip_line();
   c.skip_space();
   const std::string_view next = c.word();
-  return equals_ignoring_case(next, "facet") ||
-         equals_ignoring_case(next, "endsolid");
+  return equals_ignoring_case(next, "facet") || equals_ignoring_case(next, "endsolid");
 }
 
 // Reads the next word and throws unless it is `keyword` (case-insensitive).
