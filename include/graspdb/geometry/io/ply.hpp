@@ -20,8 +20,11 @@
 #include "graspdb/geometry/io/detail/byte_order.hpp"
 #include "graspdb/geometry/io/detail/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/number_format.hpp"
-#include "graspdb/geometry/io/detail/ply_body.hpp"
+#include "graspdb/geometry/io/detail/ply_ascii_body.hpp"
+#include "graspdb/geometry/io/detail/ply_binary_body.hpp"
+#include "graspdb/geometry/io/detail/ply_counts.hpp"
 #include "graspdb/geometry/io/detail/ply_header.hpp"
+#include "graspdb/geometry/io/detail/ply_roles.hpp"
 #include "graspdb/geometry/io/ply_encoding.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 

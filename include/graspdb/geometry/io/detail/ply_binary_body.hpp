@@ -1,9 +1,8 @@
 #pragma once
 /// \file
-/// Reading a PLY body (ASCII or binary, either byte order) into a TriMesh, given its parsed
-/// header: vertex x, y, z; face index lists fan-triangulated; every other property, list and
-/// element skipped. Element counts are checked against the body size before anything is
-/// allocated.
+/// Reading a binary PLY body (either byte order) into a TriMesh: vertex x, y, z of any scalar
+/// type, face index lists fan-triangulated, every other property, list and element skipped,
+/// every read bounds-checked.
 
 #include <array>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/io/detail/byte_order.hpp"
 #include "graspdb/geometry/io/detail/ply_header.hpp"
+#include "graspdb/geometry/io/detail/ply_roles.hpp"
 #include "graspdb/geometry/io/detail/polygon_fan.hpp"
 #include "graspdb/geometry/io/detail/text_cursor.hpp"
 #include "graspdb/geometry/trimesh.hpp"
@@ -48,43 +48,6 @@ inline std::int64_t load_ply_integer(const char* p, PlyScalar type, bool big_end
     case PlyScalar::float64: return 0;
   }
   return 0;
-}
-
-// The fewest body bytes one record of `element` can take: its scalars, its list counts and
-// the three indices every face needs. ASCII counts two bytes (a digit and a separator) per
-// value.
-inline std::uint64_t min_record_bytes(const PlyElement& element, bool ascii, bool is_face,
-                                      std::size_t face_indices) {
-  std::uint64_t bytes = 0;
-  for (std::size_t p = 0; p < element.properties.size(); ++p) {
-    const PlyProperty& property = element.properties[p];
-    const std::uint64_t item = ascii ? 2 : scalar_bytes(property.type);
-    bytes += property.is_list ? (ascii ? 2 : scalar_bytes(property.count_type)) : item;
-    if (property.is_list && is_face && p == face_indices) bytes += 3 * item;
-  }
-  return bytes;
-}
-
-/// Throws unless every element's count fits in the body: counts that no file of this size
-/// can hold are refused before anything is allocated.
-inline void check_ply_counts(const PlyHeader& header, const PlyRoles& roles,
-                             std::span<const char> bytes, const std::string& input) {
-  const bool ascii = header.encoding == PlyEncoding::ascii;
-  // An ASCII body's last value may lack its separator.
-  std::uint64_t available = bytes.size() - header.body_offset + (ascii ? 1 : 0);
-  for (std::size_t e = 0; e < header.elements.size(); ++e) {
-    const PlyElement& element = header.elements[e];
-    const std::uint64_t min_bytes =
-        min_record_bytes(element, ascii, roles.face == e, roles.face_indices);
-    if (min_bytes == 0) continue;
-    if (element.count > available / min_bytes) {
-      throw Error(input, line_location(bytes, element.declared_at),
-                  "element '" + element.name + "' claims " + std::to_string(element.count) +
-                      " records of at least " + std::to_string(min_bytes) + " bytes, but only " +
-                      std::to_string(available) + " bytes of the body are left for them");
-    }
-    available -= element.count * min_bytes;
-  }
 }
 
 // Reads a binary body; `at` walks it, bounds-checked before every read.
@@ -243,112 +206,6 @@ class PlyBinaryBody {
   const char* end_;
   bool big_;
   const std::string& input_;
-};
-
-// Reads an ASCII body: values separated by any blanks and line feeds.
-class PlyAsciiBody {
- public:
-  PlyAsciiBody(std::span<const char> bytes, const PlyHeader& header, const std::string& input)
-      : c_(bytes, input) {
-    c_.advance(header.body_offset);
-  }
-
-  void read(const PlyHeader& header, const PlyRoles& roles, TriMesh& mesh) {
-    const auto vertex_count = header.elements[roles.vertex].count;
-    for (std::size_t e = 0; e < header.elements.size(); ++e) {
-      const PlyElement& element = header.elements[e];
-      if (element.count == 0 || element.properties.empty()) continue;
-      if (e == roles.vertex) mesh.vertices.reserve(element.count);
-      if (roles.face == e) mesh.triangles.reserve(element.count);
-      for (std::uint64_t r = 0; r < element.count; ++r) {
-        if (e == roles.vertex) {
-          read_vertex(element, roles, r, mesh);
-        } else if (roles.face == e) {
-          read_face(element, roles.face_indices, r, vertex_count, mesh);
-        } else {
-          for (const PlyProperty& property : element.properties) skip(property, element, r);
-        }
-      }
-    }
-    c_.skip_space();
-    if (!c_.at_end()) c_.fail("data after the last element: the counts disagree with the data");
-  }
-
- private:
-  // Moves to the next value of `property` of record `record`, throwing at the end of file.
-  void next_value(const PlyProperty& property, const PlyElement& element, std::uint64_t record) {
-    c_.skip_space();
-    if (c_.at_end()) {
-      c_.fail("truncated: property '" + property.name + "' of " + element.name + " " +
-              std::to_string(record) + " of " + std::to_string(element.count) + " is missing");
-    }
-  }
-
-  std::uint64_t list_count(const PlyProperty& property, const PlyElement& element,
-                           std::uint64_t record) {
-    next_value(property, element, record);
-    const std::int64_t count = c_.parse_integer("a list count");
-    if (count < 0) c_.fail("negative list count " + std::to_string(count));
-    return static_cast<std::uint64_t>(count);
-  }
-
-  void skip(const PlyProperty& property, const PlyElement& element, std::uint64_t record) {
-    const std::uint64_t items = property.is_list ? list_count(property, element, record) : 1;
-    for (std::uint64_t k = 0; k < items; ++k) {
-      next_value(property, element, record);
-      c_.word();
-    }
-  }
-
-  void read_vertex(const PlyElement& element, const PlyRoles& roles, std::uint64_t record,
-                   TriMesh& mesh) {
-    Vec3 p = Vec3::Zero();
-    for (std::size_t i = 0; i < element.properties.size(); ++i) {
-      const PlyProperty& property = element.properties[i];
-      bool coordinate = false;
-      for (std::size_t axis = 0; axis < 3; ++axis) {
-        if (i != roles.xyz[axis]) continue;
-        next_value(property, element, record);
-        const std::size_t at = c_.offset();
-        p[static_cast<Eigen::Index>(axis)] = c_.parse_double("a vertex coordinate");
-        if (!std::isfinite(p[static_cast<Eigen::Index>(axis)]))
-          c_.fail_at(at, "vertex coordinate is NaN or infinite");
-        coordinate = true;
-      }
-      if (!coordinate) skip(property, element, record);
-    }
-    mesh.vertices.push_back(p);
-  }
-
-  void read_face(const PlyElement& element, std::size_t indices, std::uint64_t record,
-                 std::uint64_t vertex_count, TriMesh& mesh) {
-    for (std::size_t i = 0; i < element.properties.size(); ++i) {
-      const PlyProperty& property = element.properties[i];
-      if (i != indices) {
-        skip(property, element, record);
-        continue;
-      }
-      const std::uint64_t count = list_count(property, element, record);
-      if (count < 3) {
-        c_.fail("face " + std::to_string(record) + " has " + std::to_string(count) +
-                " vertices; at least 3 are needed");
-      }
-      PolygonFan fan(mesh.triangles);
-      for (std::uint64_t k = 0; k < count; ++k) {
-        next_value(property, element, record);
-        const std::size_t at = c_.offset();
-        const std::int64_t index = c_.parse_integer("a vertex index");
-        if (index < 0 || static_cast<std::uint64_t>(index) >= vertex_count) {
-          c_.fail_at(at, "vertex index " + std::to_string(index) + " out of range (" +
-                             std::to_string(vertex_count) + " vertices) in face " +
-                             std::to_string(record));
-        }
-        fan.add(static_cast<std::uint32_t>(index));
-      }
-    }
-  }
-
-  TextCursor c_;
 };
 
 }  // namespace graspdb::detail
