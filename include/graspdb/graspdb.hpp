@@ -1,13 +1,31 @@
 #pragma once
 /// \file
-/// Umbrella header: every public header of the toolkit.
+/// Umbrella header: every public header of the toolkit, in module order.
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
+#include "graspdb/geometry/aabb.hpp"
+#include "graspdb/geometry/aabb_tree.hpp"
+#include "graspdb/geometry/convex_shapes.hpp"
+#include "graspdb/geometry/mass_properties.hpp"
+#include "graspdb/geometry/object.hpp"
+#include "graspdb/geometry/primitives.hpp"
+#include "graspdb/geometry/principal_axes.hpp"
+#include "graspdb/geometry/topology.hpp"
+#include "graspdb/geometry/transform.hpp"
+#include "graspdb/geometry/trimesh.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/io/obj.hpp"
 #include "graspdb/geometry/io/off.hpp"
 #include "graspdb/geometry/io/ply.hpp"
 #include "graspdb/geometry/io/ply_encoding.hpp"
 #include "graspdb/geometry/io/stl.hpp"
-#include "graspdb/geometry/trimesh.hpp"
+#include "graspdb/collision/closest_point.hpp"
+#include "graspdb/collision/contacts.hpp"
+#include "graspdb/collision/distance.hpp"
+#include "graspdb/collision/intersect.hpp"
+#include "graspdb/collision/mesh_contact.hpp"
+#include "graspdb/collision/motion.hpp"
+#include "graspdb/collision/narrowphase.hpp"
+#include "graspdb/collision/ray_cast.hpp"
+#include "graspdb/collision/shape_set.hpp"
