@@ -1,6 +1,6 @@
-// graspdb demo [--data DIR] [--json]: the main job on the bundled data. For now it loads every
-// bundled mesh and prints its mass properties and collision structure; later stages of the
-// pipeline (database build, planning, plot) extend it.
+// graspdb demo [--data DIR] [--json]: the main job on the bundled data. For now it loads
+// every bundled mesh, prepares it as an Object and prints its mass properties and tree depth;
+// the later stages of the pipeline (database build, planning, plot) extend it.
 
 #include <algorithm>
 #include <chrono>
@@ -14,7 +14,7 @@
 #include "json.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
-#include "graspdb/geometry/mass_properties.hpp"
+#include "graspdb/geometry/object.hpp"
 
 namespace graspdb::cli {
 namespace {
@@ -51,13 +51,14 @@ int run_demo(const Words& words) {
   JsonWriter json;
   json.begin_object().key("meshes").begin_array();
   if (!args.json()) {
-    std::printf("%-18s %8s %8s %5s %12s %12s %10s %10s %8s\n", "mesh", "vertices", "triangles",
-                "closed", "volume", "area", "approx_r", "max_r", "ms");
+    std::printf("%-18s %8s %9s %6s %12s %12s %10s %10s %6s %8s\n", "mesh", "vertices",
+                "triangles", "closed", "volume", "area", "approx_r", "max_r", "depth", "ms");
   }
   for (const auto& path : bundled_meshes(data)) {
     const auto start = std::chrono::steady_clock::now();
-    const TriMesh mesh = load_mesh(path);
-    const MassProperties props = mass_properties(mesh);
+    const Object object = load_object(path);
+    const TriMesh& mesh = object.mesh();
+    const MassProperties& props = object.properties();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const std::string name = path.filename().string();
@@ -72,13 +73,15 @@ int run_demo(const Words& words) {
           .field("center_of_mass", props.center_of_mass)
           .field("approximate_radius", props.approximate_radius)
           .field("max_radius", props.max_radius)
+          .field("tree_nodes", object.tree().nodes().size())
+          .field("tree_depth", object.tree().depth())
           .field("milliseconds", ms)
           .end_object();
     } else {
-      std::printf("%-18s %8zu %8zu %5s %12.6g %12.6g %10.6g %10.6g %8.2f\n", name.c_str(),
+      std::printf("%-18s %8zu %9zu %6s %12.6g %12.6g %10.6g %10.6g %6d %8.2f\n", name.c_str(),
                   mesh.vertices.size(), mesh.triangles.size(), props.watertight ? "yes" : "no",
                   props.volume, props.surface_area, props.approximate_radius, props.max_radius,
-                  ms);
+                  object.tree().depth(), ms);
     }
   }
   json.end_array().end_object();
