@@ -35,13 +35,14 @@ void find_contacts(const AabbTree& tree, const S& shape, const Pose& pose, doubl
   if (tree.empty()) return;
   const Aabb box = world_bounds(shape, pose).inflated(threshold);
   const detail::LocalFrame frame(pose);
+  const detail::OrientedBox oriented(frame.rt, frame.offset, shape.local_bounds());
   const auto nodes = tree.nodes();
   const auto triangles = tree.triangles();
   detail::TraversalStack<std::uint32_t> stack;
   stack.push(0);
   while (!stack.empty()) {
     const AabbTree::Node& node = nodes[stack.pop()];
-    if (!node.box.overlaps(box)) continue;
+    if (!node.box.overlaps(box) || oriented.misses(node.box, threshold)) continue;
     if (!node.is_leaf()) {
       stack.push(node.index + 1);
       stack.push(node.index);

@@ -28,6 +28,11 @@ std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape
   if (tree.empty()) return std::nullopt;
   const Aabb box = world_bounds(shape, pose);
   const LocalFrame frame(pose);
+  const OrientedBox oriented(frame.rt, frame.offset, shape.local_bounds());
+  // A lower bound of the gap to anything in a node: its distance to either box.
+  const auto bound = [&](const Aabb& node) {
+    return std::max(std::sqrt(node.squared_distance(box)), oriented.gap(node));
+  };
   const auto nodes = tree.nodes();
   const auto triangles = tree.triangles();
   double best = max_distance;
@@ -38,14 +43,14 @@ std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape
     double bound;
   };
   TraversalStack<Pending> stack;
-  stack.push({0, std::sqrt(nodes[0].box.squared_distance(box))});
+  stack.push({0, bound(nodes[0].box)});
   while (!stack.empty()) {
     const Pending p = stack.pop();
     if (p.bound > std::max(best, 0.0)) continue;
     const AabbTree::Node& node = nodes[p.node];
     if (!node.is_leaf()) {
-      const double near = std::sqrt(nodes[node.index].box.squared_distance(box));
-      const double far = std::sqrt(nodes[node.index + 1].box.squared_distance(box));
+      const double near = bound(nodes[node.index].box);
+      const double far = bound(nodes[node.index + 1].box);
       const Pending first{node.index, near}, second{node.index + 1, far};
       // Push the farther child first so the nearer one is explored first.
       const double reach = std::max(best, 0.0);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Does a convex shape at a pose touch a mesh's surface? The tree culls with the shape's
-/// tight world box, each surviving triangle's box is checked against it, then the chosen
-/// narrowphase decides. Only the surface counts: a shape wholly inside a closed mesh does
+/// tight world box and its own box in its frame, each surviving triangle's box is checked
+/// against the world box and the triangle against the local box (separating axes), then
+/// the chosen narrowphase decides. Only the surface counts: a shape wholly inside a closed mesh does
 /// not touch it (motion queries start outside and stop at the surface, so they never get
 /// there). Safe to call from many threads on one tree; never allocates.
 
@@ -22,13 +23,14 @@ bool intersects(const AabbTree& tree, const S& shape, const Pose& pose,
   if (tree.empty()) return false;
   const Aabb box = world_bounds(shape, pose);
   const detail::LocalFrame frame(pose);
+  const detail::OrientedBox oriented(frame.rt, frame.offset, shape.local_bounds());
   const auto nodes = tree.nodes();
   const auto triangles = tree.triangles();
   detail::TraversalStack<std::uint32_t> stack;
   stack.push(0);
   while (!stack.empty()) {
     const AabbTree::Node& node = nodes[stack.pop()];
-    if (!node.box.overlaps(box)) continue;
+    if (!node.box.overlaps(box) || oriented.misses(node.box, 0.0)) continue;
     if (!node.is_leaf()) {
       stack.push(node.index + 1);
       stack.push(node.index);

@@ -113,8 +113,10 @@ inline std::optional<RayHit> ray_cast(
     double entry;
   };
   detail::TraversalStack<Pending> stack;
+  // Entries are +inf for boxes the ray misses: only finite ones within the best are kept.
+  const auto worth = [&](double entry) { return entry <= best && std::isfinite(entry); };
   const double root = detail::ray_box_entry(origin, inverse, nodes[0].box, best);
-  if (root <= best) stack.push({0, root});
+  if (worth(root)) stack.push({0, root});
   while (!stack.empty()) {
     const Pending pending = stack.pop();
     if (pending.entry > best) continue;
@@ -127,8 +129,8 @@ inline std::optional<RayHit> ray_cast(
       const bool first_nearer = first.entry <= second.entry;
       const Pending& near = first_nearer ? first : second;
       const Pending& far = first_nearer ? second : first;
-      if (far.entry <= best) stack.push(far);
-      if (near.entry <= best) stack.push(near);
+      if (worth(far.entry)) stack.push(far);
+      if (worth(near.entry)) stack.push(near);
       continue;
     }
     for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {

@@ -4,8 +4,11 @@
 /// corners are moved there once, so supports need no rotation): does the shape touch the
 /// triangle, and how far apart are they.
 
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 
+#include "graspdb/collision/detail/box_cull.hpp"
 #include "graspdb/collision/detail/ccd_adapter.hpp"
 #include "graspdb/collision/detail/gjk.hpp"
 #include "graspdb/collision/detail/point_triangle.hpp"
@@ -76,8 +79,14 @@ GjkResult core_triangle_distance(const S& shape, const LocalTriangle& t, double 
 }
 
 /// Does the shape (margin included) share a point with the triangle?
+/// A separating axis against the shape's local box rejects most candidates first; for a
+/// box without margin that test is exact and decides alone.
 template <ConvexShape S>
 bool shape_touches_triangle(const S& shape, const LocalTriangle& t, Narrowphase method) noexcept {
+  if (triangle_box_separated(t.a, t.b, t.c, shape.local_bounds())) return false;
+  if constexpr (std::is_same_v<S, Box>) {
+    if (method == Narrowphase::gjk && shape.margin() == 0.0) return true;
+  }
   switch (method) {
     case Narrowphase::ccd_gjk:
       return ccd_gjk_intersect(CcdLocal<S>{&shape}, CcdTriangle{t.a, t.b, t.c});
@@ -105,6 +114,10 @@ struct TriangleGap {
 template <ConvexShape S>
 bool shape_triangle_gap(const S& shape, const LocalTriangle& t, double threshold,
                         TriangleGap& out) noexcept {
+  if (std::isfinite(threshold) &&
+      triangle_box_separated(t.a, t.b, t.c, shape.local_bounds().inflated(std::max(threshold, 0.0)))) {
+    return false;
+  }
   const double r = rounding_of(shape);
   const GjkResult g = core_triangle_distance(shape, t, threshold + r, 0.0);
   if (g.beyond) return false;
