@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// One 6-D convex hull through Qhull's reentrant C library (libqhull_r, Debian libqhull-dev),
+/// owned by an RAII object: one `qhT` context per hull, so hulls may be built from many
+/// threads at once without the global lock GraspIt! needs for the non-reentrant library.
+///
+/// Options: `qhull Qt` builds the exact hull without joggle (`QJ` would perturb epsilon by up
+/// to about 1e-4); Qhull's defaults in 6-D add exact pre-merges (`Qx`) and `C-0`, merging only
+/// facets that are coplanar within round-off, and `Qt` triangulates the merged facets (the
+/// triangles keep their facet's hyperplane). `FA` is added when the volume is wanted: Qhull
+/// then computes the total area and volume (`qh->totvol`) before returning. Qhull's messages
+/// go to a small in-memory stream and are never printed; its errors (a `longjmp` inside
+/// `qh_new_qhull`) come back as a non-zero exit code.
+///
+/// Including this header brings in libqhull_r.h and with it Qhull's macros (`True`,
+/// `False`, `FORALLfacets`, `qh_ALL`, ...).
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include <libqhull_r/libqhull_r.h>
+
+#include "graspdb/core/types.hpp"
+
+namespace graspdb::detail {
+
+class QhullHull {
+ public:
+  /// Builds the hull of `points`; `with_volume` also computes its 6-D volume.
+  QhullHull(std::span<const Wrench> points, bool with_volume) noexcept {
+    qh_ = static_cast<qhT*>(std::calloc(1, sizeof(qhT)));
+    sink_ = fmemopen(message_, sizeof message_ - 1, "w");
+    if (qh_ == nullptr || sink_ == nullptr) return;
+    coordinates_ = static_cast<coordT*>(std::malloc(points.size() * 6 * sizeof(coordT)));
+    if (coordinates_ == nullptr) return;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for (int k = 0; k < 6; ++k) coordinates_[6 * i + k] = points[i][k];
+    }
+    char options[16] = "qhull Qt";
+    if (with_volume) options[8] = ' ', options[9] = 'F', options[10] = 'A', options[11] = '\0';
+    qh_zero(qh_, sink_);
+    exit_code_ = qh_new_qhull(qh_, 6, static_cast<int>(points.size()), coordinates_, False,
+                              options, nullptr, sink_);
+    started_ = true;
+    if (exit_code_ == 0) {
+      for (facetT* facet = qh_->facet_list; facet != nullptr && facet->next != nullptr;
+           facet = facet->next) {
+        if (facet->normal == nullptr) exit_code_ = qh_ERRother;
+      }
+    }
+    if (exit_code_ == 0 && with_volume) {
+      if (qh_->hasAreaVolume) {
+        volume_ = qh_->totvol;
+      } else {
+        exit_code_ = qh_ERRother;
+      }
+    }
+  }
+
+  ~QhullHull() {
+    if (started_) {
+      qh_freeqhull(qh_, !qh_ALL);
+      int unfreed_long = 0, unfreed_total = 0;
+      qh_memfreeshort(qh_, &unfreed_long, &unfreed_total);
+    }
+    std::free(qh_);
+    std::free(coordinates_);
+    if (sink_ != nullptr) std::fclose(sink_);
+  }
+
+  QhullHull(const QhullHull&) = delete;
+  QhullHull& operator=(const QhullHull&) = delete;
+
+  /// True when the hull was built.
+  bool ok() const noexcept { return started_ && exit_code_ == 0; }
+  /// Qhull's exit code (`qh_ERRinput`, `qh_ERRsingular`, `qh_ERRprec`, ...), -1 if Qhull
+  /// could not even be started (out of memory).
+  int exit_code() const noexcept { return exit_code_; }
+  /// The 6-D volume (requires `with_volume`).
+  double volume() const noexcept { return volume_; }
+
+  /// Calls `f(normal, offset)` for every facet: the outward unit normal (6 doubles) and the
+  /// offset with normal . x + offset <= 0 inside the hull.
+  template <typename F>
+  void for_each_facet(F&& f) const {
+    if (!ok()) return;
+    for (facetT* facet = qh_->facet_list; facet != nullptr && facet->next != nullptr;
+         facet = facet->next) {
+      f(static_cast<const double*>(facet->normal), static_cast<double>(facet->offset));
+    }
+  }
+
+  /// The number of facets (after triangulation).
+  std::size_t facet_count() const noexcept {
+    std::size_t count = 0;
+    for_each_facet([&](const double*, double) { ++count; });
+    return count;
+  }
+
+ private:
+  qhT* qh_ = nullptr;
+  coordT* coordinates_ = nullptr;
+  std::FILE* sink_ = nullptr;
+  char message_[512] = {};
+  int exit_code_ = -1;
+  bool started_ = false;
+  double volume_ = 0.0;
+};
+
+}  // namespace graspdb::detail
