@@ -46,6 +46,9 @@ install(FILES ${PROJECT_BINARY_DIR}/graspdbConfig.cmake
               ${PROJECT_BINARY_DIR}/graspdbConfigVersion.cmake
         DESTINATION ${GRASPDB_CMAKE_DIR})
 
+if(GRASPDB_BUILD_TESTS)
+  enable_testing()
+endif()
 if(GRASPDB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
@@ -53,7 +56,6 @@ if(GRASPDB_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(GRASPDB_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(GRASPDB_BUILD_FUZZERS)
