@@ -22,6 +22,10 @@ struct Subcommand {
 constexpr Subcommand subcommands[] = {
     {"demo", "demo [--json]", graspdb::cli::run_demo},
     {"massprops", "massprops MESH [--scale S] [--json]", graspdb::cli::run_massprops},
+    {"quality",
+     "quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R] "
+     "[--json]",
+     graspdb::cli::run_quality},
 };
 
 void print_usage(std::FILE* stream) {

@@ -35,3 +35,33 @@ graspdb_cli_test(massprops_no_mesh 2 ARGS massprops STDERR "missing MESH")
 graspdb_cli_test(unknown_subcommand 2 ARGS teleport STDERR "unknown subcommand")
 graspdb_cli_test(demo_json 0 ARGS demo --json STDOUT "\"mesh\":\"bunny.off\"")
 graspdb_cli_test(demo_bad_data_dir 1 ARGS demo --data ${data}/absent STDERR "is not a directory")
+
+# graspdb quality: the cube's face-centre contacts have epsilon mu / sqrt 3 with 4 edges
+# (tests/quality/analytic.cpp); two opposing point contacts span 5 dimensions, soft fingers 6.
+set(contacts ${PROJECT_SOURCE_DIR}/tests/data/contacts)
+graspdb_cli_test(quality_cube_json 0 ARGS quality ${contacts}/cube_faces.csv --edges 4 --json
+  STDOUT "\"epsilon\":0\\.28867513459[0-9]*,\"volume\":[0-9.e-]+,\"form_closure\":true,\"wrenches\":24")
+graspdb_cli_test(quality_table 0 ARGS quality ${contacts}/cube_faces.csv
+  STDOUT "6 contacts, point model, 8 edges, 48 wrenches.*form closure  yes")
+graspdb_cli_test(quality_opposing_point 0 ARGS quality ${contacts}/opposing_pair.csv --json
+  STDOUT "\"epsilon\":0,\"volume\":0,\"form_closure\":false")
+graspdb_cli_test(quality_opposing_soft 0 ARGS quality ${contacts}/opposing_pair.csv --contact soft
+  --center 0,0,0 --radius 0.01 --json STDOUT "\"form_closure\":true,\"wrenches\":40")
+graspdb_cli_test(quality_malformed_number 1 ARGS quality ${contacts}/malformed_number.csv
+  STDERR "malformed_number.csv: row 2: nz 'abc' is not a finite number")
+graspdb_cli_test(quality_short_row 1 ARGS quality ${contacts}/short_row.csv
+  STDERR "row 3: expected 7 comma-separated numbers, got 6")
+graspdb_cli_test(quality_zero_normal 1 ARGS quality ${contacts}/zero_normal.csv
+  STDERR "row 1: the normal is zero")
+graspdb_cli_test(quality_bad_header 1 ARGS quality ${contacts}/bad_header.csv
+  STDERR "line 1: expected the header px,py,pz,nx,ny,nz,mu")
+graspdb_cli_test(quality_missing_file 1 ARGS quality ${contacts}/absent.csv STDERR "absent.csv")
+graspdb_cli_test(quality_bad_model 2 ARGS quality ${contacts}/cube_faces.csv --contact rigid
+  STDERR "--contact must be point or soft")
+graspdb_cli_test(quality_bad_edges 2 ARGS quality ${contacts}/cube_faces.csv --edges 2
+  STDERR "--edges must be an integer")
+graspdb_cli_test(quality_bad_radius 2 ARGS quality ${contacts}/cube_faces.csv --radius 0
+  STDERR "--radius must be positive")
+graspdb_cli_test(quality_bad_center 2 ARGS quality ${contacts}/cube_faces.csv --center 1,2
+  STDERR "--center takes 3")
+graspdb_cli_test(quality_no_file 2 ARGS quality STDERR "missing CONTACTS.csv")

@@ -17,6 +17,9 @@
 /// When neither bound clears the margin the test says `uncertain` and the caller computes
 /// epsilon exactly.
 
+#include <algorithm>
+#include <limits>
+
 #include <Eigen/Cholesky>
 
 #include "graspdb/quality/detail/nnls.hpp"
@@ -33,7 +36,8 @@ inline ClosureVerdict closure_verdict(const WrenchColumns& w, double scale,
   const Eigen::Index n = w.cols();
   const Wrench b = -w.rowwise().sum();
   nnls(w, b, 1e-13 * scale * (b.norm() + scale), s);
-  const Wrench combination = w * (s.x.array() + 1.0).matrix();
+  Wrench combination = Wrench::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) combination += (1.0 + s.x[i]) * w.col(i);
   const double rho = combination.norm();
   const double largest = s.x.maxCoeff() + 1.0;
 
@@ -51,7 +55,9 @@ inline ClosureVerdict closure_verdict(const WrenchColumns& w, double scale,
   }
   if (rho > 0.0) {
     const Wrench d = -combination / rho;
-    if ((d.transpose() * w).maxCoeff() <= margin) return ClosureVerdict::not_closure;
+    double support = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < n; ++i) support = std::max(support, d.dot(w.col(i)));
+    if (support <= margin) return ClosureVerdict::not_closure;
   }
   return ClosureVerdict::uncertain;
 }

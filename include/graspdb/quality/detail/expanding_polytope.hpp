@@ -112,7 +112,8 @@ class ExpandingPolytope {
       }
       const Wrench normal = f.m * f.norm_inv;
       Eigen::Index farthest = 0;
-      const double support = (normal.transpose() * w).maxCoeff(&farthest);
+      support_.noalias() = normal.transpose() * w;
+      const double support = support_.maxCoeff(&farthest);
       upper = std::min(upper, support);
       if (upper <= margin) {
         result.outcome = PolytopeOutcome::origin_outside;
@@ -318,6 +319,7 @@ class ExpandingPolytope {
   std::vector<Ridge> horizon_;
   std::vector<char> is_vertex_;
   WrenchMatrix shifted_;
+  Eigen::RowVectorXd support_;
   Wrench center_ = Wrench::Zero();
   double tol_ = 0.0;
   std::uint32_t stamp_ = 0;

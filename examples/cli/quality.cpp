@@ -1,0 +1,155 @@
+// graspdb quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R]
+// [--json]: epsilon, volume and form closure of a set of contacts (DESIGN.md section 5).
+// The CSV has the header px,py,pz,nx,ny,nz,mu and one contact per row: the point, the inward
+// normal (normalised here) and the friction coefficient, in the object frame.
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+#include "graspdb/contact/point_with_friction.hpp"
+#include "graspdb/contact/soft_finger.hpp"
+#include "graspdb/contact/wrenches.hpp"
+#include "graspdb/core/error.hpp"
+#include "graspdb/quality/grasp_quality.hpp"
+
+namespace graspdb::cli {
+namespace {
+
+constexpr int min_edges = 3;
+constexpr int max_edges = 32;
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> fields;
+  while (true) {
+    const auto comma = line.find(',');
+    fields.push_back(trim(line.substr(0, comma)));
+    if (comma == std::string_view::npos) return fields;
+    line.remove_prefix(comma + 1);
+  }
+}
+
+std::vector<Contact> read_contacts(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw Error(path, "", "cannot open the file");
+  static constexpr std::string_view columns[] = {"px", "py", "pz", "nx", "ny", "nz", "mu"};
+  std::vector<Contact> contacts;
+  std::string line;
+  bool header = false;
+  int line_number = 0, row = 0;
+  while (std::getline(file, line)) {
+    ++line_number;
+    if (trim(line).empty()) continue;
+    const auto fields = split(line);
+    if (!header) {
+      bool matches = fields.size() == 7;
+      for (std::size_t i = 0; matches && i < 7; ++i) matches = fields[i] == columns[i];
+      if (!matches) {
+        throw Error(path, "line " + std::to_string(line_number),
+                    "expected the header px,py,pz,nx,ny,nz,mu");
+      }
+      header = true;
+      continue;
+    }
+    ++row;
+    const std::string where = "row " + std::to_string(row);
+    if (fields.size() != 7) {
+      throw Error(path, where,
+                  "expected 7 comma-separated numbers, got " + std::to_string(fields.size()));
+    }
+    double v[7];
+    for (std::size_t i = 0; i < 7; ++i) {
+      const char* end = fields[i].data() + fields[i].size();
+      const auto [ptr, ec] = std::from_chars(fields[i].data(), end, v[i]);
+      if (ec != std::errc() || ptr != end || fields[i].empty() || !std::isfinite(v[i])) {
+        throw Error(path, where,
+                    std::string(columns[i]) + " '" + std::string(fields[i]) +
+                        "' is not a finite number");
+      }
+    }
+    const Vec3 normal(v[3], v[4], v[5]);
+    if (!(normal.norm() > 0.0)) throw Error(path, where, "the normal is zero");
+    if (v[6] < 0.0) throw Error(path, where, "mu is negative");
+    contacts.push_back(make_contact(Vec3(v[0], v[1], v[2]), normal, v[6]));
+  }
+  if (!header) throw Error(path, "", "empty file: expected the header px,py,pz,nx,ny,nz,mu");
+  return contacts;
+}
+
+// The contact models take their edge count at compile time: pick the instantiation.
+template <template <int> class Model, int Edges = min_edges>
+std::vector<Wrench> wrenches_with_edges(int edges, const std::vector<Contact>& contacts,
+                                        const WrenchFrame& frame) {
+  if constexpr (Edges > max_edges) {
+    return {};
+  } else {
+    if (edges == Edges) {
+      return contact_wrenches(Model<Edges>{}, std::span<const Contact>(contacts), frame);
+    }
+    return wrenches_with_edges<Model, Edges + 1>(edges, contacts, frame);
+  }
+}
+
+}  // namespace
+
+int run_quality(const Words& words) {
+  const Arguments args(words, {"--contact", "--edges", "--center", "--radius"}, {});
+  args.expect_positionals(1);
+  const std::string path = args.positional(0, "CONTACTS.csv");
+  const std::string model = args.value("--contact").value_or("point");
+  if (model != "point" && model != "soft") throw UsageError("--contact must be point or soft");
+  const double edges_value = args.number("--edges", 8.0);
+  if (edges_value != std::floor(edges_value) || edges_value < min_edges ||
+      edges_value > max_edges) {
+    throw UsageError("--edges must be an integer from " + std::to_string(min_edges) + " to " +
+                     std::to_string(max_edges));
+  }
+  const int edges = static_cast<int>(edges_value);
+  const std::vector<double> center = args.numbers("--center", 3, {0.0, 0.0, 0.0});
+  const double radius = args.number("--radius", 1.0);
+  if (!(radius > 0.0)) throw UsageError("--radius must be positive");
+
+  const std::vector<Contact> contacts = read_contacts(path);
+  const WrenchFrame frame{Vec3(center[0], center[1], center[2]), radius};
+  const std::vector<Wrench> wrenches =
+      model == "point" ? wrenches_with_edges<PointWithFriction>(edges, contacts, frame)
+                       : wrenches_with_edges<SoftFinger>(edges, contacts, frame);
+  QualityScratch scratch;
+  const GraspQuality q = grasp_quality(wrenches, scratch, VolumePolicy::always);
+
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("contacts", contacts.size()).field("contact", model).field("edges", edges);
+    json.field("epsilon", q.epsilon).field("volume", q.volume);
+    json.field("form_closure", q.form_closure).field("wrenches", wrenches.size());
+    json.field("status", status_name(q.status));
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("%s: %zu contacts, %s model, %d edges, %zu wrenches\n", path.c_str(),
+                contacts.size(), model.c_str(), edges, wrenches.size());
+    std::printf("  epsilon       %.9g\n", q.epsilon);
+    std::printf("  volume        %.9g\n", q.volume);
+    std::printf("  form closure  %s (%.*s)\n", q.form_closure ? "yes" : "no",
+                static_cast<int>(status_name(q.status).size()), status_name(q.status).data());
+  }
+  return 0;
+}
+
+}  // namespace graspdb::cli
