@@ -8,6 +8,9 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <atomic>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <random>
 #include <vector>
@@ -24,9 +27,36 @@
 #include <fcl/fcl.h>
 #endif
 
+// Every heap allocation in the process is counted, so each benchmark can report how many
+// its call makes (the toolkit's queries: none, with the contact vector reused).
+namespace {
+std::atomic<std::size_t> allocations{0};
+}  // namespace
+
+// GCC 12 mistakes the replaced pair for a mismatch once it inlines them.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
 namespace {
 
 using namespace graspdb;
+
+// Allocations per iteration since `before`.
+double allocations_per_call(const benchmark::State& state, std::size_t before) {
+  return double(allocations.load() - before) / double(state.iterations());
+}
 
 constexpr std::size_t pose_count = 1024;
 constexpr double contact_threshold = 0.003;
@@ -145,11 +175,13 @@ void BM_Intersect(benchmark::State& state) {
   const auto& poses = touching ? s.touching[kind] : s.near_miss[kind];
   const AnyShape link = link_of(static_cast<int>(kind));
   std::size_t i = 0, hits = 0;
+  const std::size_t before = allocations.load();
   std::visit(
       [&](const auto& shape) {
         for (auto _ : state) hits += intersects(s.tree, shape, poses[i++ % pose_count], method);
       },
       link);
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["hit_rate"] = double(hits) / double(state.iterations());
 }
 void intersect_args(benchmark::internal::Benchmark* b) {
@@ -168,10 +200,12 @@ void BM_Contacts_Capsule(benchmark::State& state) {
   const Capsule link(capsule_radius, capsule_half_length);
   std::vector<MeshContact> out;
   std::size_t i = 0, found = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     find_contacts(s.tree, link, s.any[i++ % pose_count], contact_threshold, out);
     found += out.size();
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contacts"] = double(found) / double(state.iterations());
 }
 BENCHMARK(BM_Contacts_Capsule)->Apply(sizes);
@@ -181,10 +215,12 @@ void BM_Contacts_Box(benchmark::State& state) {
   const Box link(link_half);
   std::vector<MeshContact> out;
   std::size_t i = 0, found = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     find_contacts(s.tree, link, s.any[i++ % pose_count], contact_threshold, out);
     found += out.size();
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contacts"] = double(found) / double(state.iterations());
 }
 BENCHMARK(BM_Contacts_Box)->Apply(sizes);
@@ -193,26 +229,32 @@ void BM_Distance_Box(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   const Box link(link_half);
   std::size_t i = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     benchmark::DoNotOptimize(shape_distance(s.tree, link, s.near_miss[box_link][i++ % pose_count]));
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
 }
 BENCHMARK(BM_Distance_Box)->Apply(sizes);
 
 void BM_ClosestPoint(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   std::size_t i = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) benchmark::DoNotOptimize(closest_point(s.tree, s.points[i++ % pose_count]));
+  state.counters["allocs"] = allocations_per_call(state, before);
 }
 BENCHMARK(BM_ClosestPoint)->Apply(sizes);
 
 void BM_RayCast(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   std::size_t i = 0, hits = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     const std::size_t k = i++ % pose_count;
     hits += ray_cast(s.tree, s.ray_origins[k], s.ray_directions[k]).has_value();
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["hit_rate"] = double(hits) / double(state.iterations());
 }
 BENCHMARK(BM_RayCast)->Apply(sizes);
@@ -221,11 +263,13 @@ void BM_Approach_Box(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   const std::vector<PlacedShape> set{{Box(link_half), Pose::Identity()}};
   std::size_t i = 0, contacts = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     const MotionResult r =
         approach_until_contact(s.tree, set, s.approach_starts[i++ % pose_count], Vec3(0, 0, -0.1));
     contacts += r.contact;
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contact_rate"] = double(contacts) / double(state.iterations());
 }
 BENCHMARK(BM_Approach_Box)->Apply(sizes);
@@ -238,6 +282,7 @@ void BM_Approach_Rotation(benchmark::State& state) {
   offset.translation() = Vec3(0.0, 0.0, -link_half.z());
   const std::vector<PlacedShape> set{{Box(link_half), offset}};
   std::size_t i = 0, contacts = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     const Pose& base = s.approach_starts[i++ % pose_count];
     const Vec3 hinge(base.translation().x(), base.translation().y(), 0.03 + 0.04);
@@ -250,6 +295,7 @@ void BM_Approach_Rotation(benchmark::State& state) {
     };
     contacts += approach_until_contact(s.tree, set, swing).contact;
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contact_rate"] = double(contacts) / double(state.iterations());
 }
 BENCHMARK(BM_Approach_Rotation)->Apply(sizes);
@@ -266,7 +312,9 @@ void BM_Intersect_Set16(benchmark::State& state) {
     }
   }
   std::size_t i = 0, hits = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) hits += first_intersecting(s.tree, set, s.any[i++ % pose_count]).has_value();
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["hit_rate"] = double(hits) / double(state.iterations());
 }
 BENCHMARK(BM_Intersect_Set16)->Apply(sizes);
@@ -328,12 +376,14 @@ void BM_Fcl_Intersect(benchmark::State& state) {
   fcl::CollisionObjectd link(fcl_link(static_cast<int>(kind)));
   const fcl::CollisionRequestd request;
   std::size_t i = 0, hits = 0, disagree = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     link.setTransform(to_fcl(poses[i++ % pose_count]));
     fcl::CollisionResultd result;
     fcl::collide(f.mesh.get(), &link, request, result);
     hits += result.isCollision();
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   // Off the clock: how often FCL and the toolkit disagree on these poses.
   const AnyShape ours = link_of(static_cast<int>(kind));
   for (std::size_t k = 0; k < pose_count; ++k) {
@@ -363,12 +413,14 @@ void BM_Fcl_Contacts_Capsule(benchmark::State& state) {
                                                              2 * capsule_half_length));
   fcl::CollisionRequestd request(100000, true);
   std::size_t i = 0, found = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     link.setTransform(to_fcl(s.any[i++ % pose_count]));
     fcl::CollisionResultd result;
     fcl::collide(f.mesh.get(), &link, request, result);
     found += result.numContacts();
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contacts"] = double(found) / double(state.iterations());
 }
 BENCHMARK(BM_Fcl_Contacts_Capsule)->Apply(sizes);
@@ -379,11 +431,13 @@ void BM_Fcl_Distance_Box(benchmark::State& state) {
   fcl::CollisionObjectd link(std::make_shared<fcl::Boxd>(2 * link_half));
   fcl::DistanceRequestd request(true);
   std::size_t i = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     link.setTransform(to_fcl(s.near_miss[box_link][i++ % pose_count]));
     fcl::DistanceResultd result;
     benchmark::DoNotOptimize(fcl::distance(f.mesh.get(), &link, request, result));
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
 }
 BENCHMARK(BM_Fcl_Distance_Box)->Apply(sizes);
 
@@ -394,6 +448,7 @@ void BM_Fcl_ClosestPoint(benchmark::State& state) {
   fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(1e-9));
   fcl::DistanceRequestd request(true);
   std::size_t i = 0;
+  const std::size_t before = allocations.load();
   for (auto _ : state) {
     fcl::Transform3d t = fcl::Transform3d::Identity();
     t.translation() = s.points[i++ % pose_count];
@@ -401,6 +456,7 @@ void BM_Fcl_ClosestPoint(benchmark::State& state) {
     fcl::DistanceResultd result;
     benchmark::DoNotOptimize(fcl::distance(f.mesh.get(), &point, request, result));
   }
+  state.counters["allocs"] = allocations_per_call(state, before);
 }
 BENCHMARK(BM_Fcl_ClosestPoint)->Apply(sizes);
 

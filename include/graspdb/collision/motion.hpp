@@ -304,7 +304,10 @@ inline auto line_pose_of(const Pose& start, const Vec3& translation) {
 /// for t from 0 up to 1 and stops before it touches the mesh: the answer's t leaves every
 /// shape free and the nearest within `tolerance` of the mesh (so the true contact lies
 /// within tolerance / |translation| further on); t = 1 and no contact when the whole way is
-/// free; t = 0 and contact when the set starts touching. Throws `Error` for bad options.
+/// free; t = 0 and contact when the set starts touching. A shape within tolerance of the
+/// mesh counts as touching even where the path would carry it away, so leave out of the
+/// set links already resting on the object. Allocates a few small buffers per call, none
+/// per step. Throws `Error` for bad options.
 inline MotionResult approach_until_contact(const AabbTree& tree,
                                            std::span<const PlacedShape> shapes,
                                            const Pose& start, const Vec3& translation,
