@@ -292,16 +292,16 @@ TEST(CcdAdapter, GjkAndMprAgreeOnPosedShapePairs) {
               using B = std::decay_t<decltype(b)>;
               std::uint32_t ha = 0, hb = 0;
               const auto sa = [&](const Vec3& d) {
-                return Vec3(ra * detail::core_support_of(a, ra.transpose() * d, ha) + ta);
+                return Vec3(ra * detail::shape_core_support(a, ra.transpose() * d, ha) + ta);
               };
               const auto sb = [&](const Vec3& d) {
-                return Vec3(rb * detail::core_support_of(b, rb.transpose() * d, hb) + tb);
+                return Vec3(rb * detail::shape_core_support(b, rb.transpose() * d, hb) + tb);
               };
               const detail::GjkResult g = detail::gjk_distance(
-                  sa, sb, Vec3(ra * detail::center_of(a) + ta - rb * detail::center_of(b) - tb),
+                  sa, sb, Vec3(ra * detail::shape_center(a) + ta - rb * detail::shape_center(b) - tb),
                   std::numeric_limits<double>::infinity(), 0.0);
-              const double gap = (g.overlap ? 0.0 : g.distance) - detail::rounding_of(a) -
-                                 detail::rounding_of(b);
+              const double gap = (g.overlap ? 0.0 : g.distance) - detail::shape_rounding(a) -
+                                 detail::shape_rounding(b);
               if (std::abs(gap) < 1e-6) return;
               const detail::CcdPosed<A> pa{&a, ra, ta};
               const detail::CcdPosed<B> pb{&b, rb, tb};

@@ -228,8 +228,8 @@ TYPED_TEST(ShapeBattery, CoreSupportPlusRoundingIsTheSupport) {
   std::uint32_t hint = 0;
   for (int i = 0; i < 200; ++i) {
     const Vec3 d = random_direction(rng);
-    const Vec3 full = detail::core_support_of(shape, d, hint) +
-                      detail::rounding_of(shape) * d.normalized();
+    const Vec3 full = detail::shape_core_support(shape, d, hint) +
+                      detail::shape_rounding(shape) * d.normalized();
     EXPECT_LT((full - shape.support(d)).norm(), 1e-15);
   }
 }

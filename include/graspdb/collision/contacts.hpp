@@ -52,7 +52,7 @@ void find_contacts(const AabbTree& tree, const S& shape, const Pose& pose, doubl
       const AabbTree::LeafTriangle& t = triangles[i];
       if (t.normal.isZero(0.0) || detail::triangle_misses_box(t, box)) continue;
       detail::TriangleGap gap;
-      if (!detail::shape_triangle_gap(shape, detail::to_local(frame, t), threshold, gap)) {
+      if (!detail::shape_triangle_gap(shape, detail::triangle_to_local(frame, t), threshold, gap)) {
         continue;
       }
       out.push_back({pose * gap.object_point, pose * gap.shape_point, -t.normal, gap.gap, t.id});

@@ -68,7 +68,7 @@ std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape
       const double reach = std::max(best, 0.0);
       if (triangle_box_squared_distance(t, box) > reach * reach) continue;
       TriangleGap gap;
-      if (!shape_triangle_gap(shape, to_local(frame, t), best, gap)) continue;
+      if (!shape_triangle_gap(shape, triangle_to_local(frame, t), best, gap)) continue;
       if (best_triangle != nullptr && !(gap.gap < best)) continue;
       best = gap.gap;
       best_gap = gap;

@@ -39,7 +39,7 @@ bool intersects(const AabbTree& tree, const S& shape, const Pose& pose,
     for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
       const AabbTree::LeafTriangle& t = triangles[i];
       if (detail::triangle_misses_box(t, box)) continue;
-      if (detail::shape_touches_triangle(shape, detail::to_local(frame, t), method)) return true;
+      if (detail::shape_touches_triangle(shape, detail::triangle_to_local(frame, t), method)) return true;
     }
   }
   return false;

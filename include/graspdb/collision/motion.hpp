@@ -195,7 +195,7 @@ MotionResult bisect_contact(const AabbTree& tree, Model& model, double free_t, d
 }
 
 template <class Model>
-MotionResult approach(const AabbTree& tree, Model& model, const MotionOptions& options) {
+MotionResult approach_engine(const AabbTree& tree, Model& model, const MotionOptions& options) {
   check_motion_options(options);
   const std::size_t n = model.size();
   if (n == 0 || tree.empty()) return {1.0, false, MotionResult::none};
@@ -243,7 +243,7 @@ MotionResult approach(const AabbTree& tree, Model& model, const MotionOptions& o
 }
 
 template <class Model>
-MotionResult back_off(const AabbTree& tree, Model& model, const MotionOptions& options) {
+MotionResult back_off_engine(const AabbTree& tree, Model& model, const MotionOptions& options) {
   check_motion_options(options);
   std::size_t hit = model.colliding(tree, 0.0, MotionResult::none);
   if (hit == MotionResult::none) return {0.0, false, MotionResult::none};
@@ -313,7 +313,7 @@ inline MotionResult approach_until_contact(const AabbTree& tree,
                                            const Pose& start, const Vec3& translation,
                                            const MotionOptions& options = {}) {
   detail::MotionModel model(shapes, detail::line_pose_of(start, translation), translation.norm());
-  return detail::approach(tree, model, options);
+  return detail::approach_engine(tree, model, options);
 }
 
 /// `approach_until_contact` along a path (`path(t)` or `path(t, i)`, see the file comment).
@@ -322,7 +322,7 @@ template <class Path>
 MotionResult approach_until_contact(const AabbTree& tree, std::span<const PlacedShape> shapes,
                                     Path&& path, const MotionOptions& options = {}) {
   detail::MotionModel model(shapes, detail::shape_pose_of(path), -1.0);
-  return detail::approach(tree, model, options);
+  return detail::approach_engine(tree, model, options);
 }
 
 /// The reverse: the smallest t in [0, 1] at which the set, translated from `start` by
@@ -333,7 +333,7 @@ inline MotionResult back_off_until_free(const AabbTree& tree,
                                         const Vec3& translation,
                                         const MotionOptions& options = {}) {
   detail::MotionModel model(shapes, detail::line_pose_of(start, translation), translation.norm());
-  return detail::back_off(tree, model, options);
+  return detail::back_off_engine(tree, model, options);
 }
 
 /// `back_off_until_free` along a path (`path(t)` or `path(t, i)`).
@@ -342,7 +342,7 @@ template <class Path>
 MotionResult back_off_until_free(const AabbTree& tree, std::span<const PlacedShape> shapes,
                                  Path&& path, const MotionOptions& options = {}) {
   detail::MotionModel model(shapes, detail::shape_pose_of(path), -1.0);
-  return detail::back_off(tree, model, options);
+  return detail::back_off_engine(tree, model, options);
 }
 
 }  // namespace graspdb

@@ -360,7 +360,7 @@ concept ShapeHasCenter = requires(const S& s) {
 
 /// The core's support (the whole shape's when it declares no core).
 template <ConvexShape S>
-Vec3 core_support_of(const S& s, const Vec3& d, std::uint32_t& hint) noexcept {
+Vec3 shape_core_support(const S& s, const Vec3& d, std::uint32_t& hint) noexcept {
   if constexpr (ShapeHasHintedCore<S>) {
     return s.core_support(d, hint);
   } else if constexpr (ShapeHasCore<S>) {
@@ -372,7 +372,7 @@ Vec3 core_support_of(const S& s, const Vec3& d, std::uint32_t& hint) noexcept {
 
 /// The radius the core is grown by (0 when it declares no core).
 template <ConvexShape S>
-double rounding_of(const S& s) noexcept {
+double shape_rounding(const S& s) noexcept {
   if constexpr (ShapeHasCore<S>) {
     return s.rounding();
   } else {
@@ -382,7 +382,7 @@ double rounding_of(const S& s) noexcept {
 
 /// A point inside the shape: its `center()`, else the mean of its six axis extremes.
 template <ConvexShape S>
-Vec3 center_of(const S& s) noexcept {
+Vec3 shape_center(const S& s) noexcept {
   if constexpr (ShapeHasCenter<S>) {
     return s.center();
   } else {
@@ -401,13 +401,13 @@ Vec3 center_of(const S& s) noexcept {
 template <ConvexShape S>
 Aabb world_bounds(const S& shape, const Pose& pose) noexcept {
   const Mat3& r = pose.linear();
-  const double grow = detail::rounding_of(shape);
+  const double grow = detail::shape_rounding(shape);
   std::uint32_t hint = ~std::uint32_t{0};
   Aabb box;
   for (int k = 0; k < 3; ++k) {
     const Vec3 axis = r.row(k).transpose();
-    box.hi[k] = r.row(k).dot(detail::core_support_of(shape, axis, hint)) + grow;
-    box.lo[k] = r.row(k).dot(detail::core_support_of(shape, -axis, hint)) - grow;
+    box.hi[k] = r.row(k).dot(detail::shape_core_support(shape, axis, hint)) + grow;
+    box.lo[k] = r.row(k).dot(detail::shape_core_support(shape, -axis, hint)) - grow;
   }
   box.lo += pose.translation();
   box.hi += pose.translation();

@@ -53,7 +53,7 @@ struct CcdCallbacks<CcdPosed<S>> {
   }
   static void center(const void* object, ccd_vec3_t* out) noexcept {
     const auto& o = *static_cast<const CcdPosed<S>*>(object);
-    ccd_from_vec(o.rotation * center_of(*o.shape) + o.translation, out);
+    ccd_from_vec(o.rotation * shape_center(*o.shape) + o.translation, out);
   }
 };
 
@@ -63,7 +63,7 @@ struct CcdCallbacks<CcdLocal<S>> {
     ccd_from_vec(static_cast<const CcdLocal<S>*>(object)->shape->support(ccd_to_vec(dir)), out);
   }
   static void center(const void* object, ccd_vec3_t* out) noexcept {
-    ccd_from_vec(center_of(*static_cast<const CcdLocal<S>*>(object)->shape), out);
+    ccd_from_vec(shape_center(*static_cast<const CcdLocal<S>*>(object)->shape), out);
   }
 };
 

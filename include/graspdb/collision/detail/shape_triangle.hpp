@@ -34,7 +34,7 @@ struct LocalTriangle {
   Vec3 a, b, c;
 };
 
-inline LocalTriangle to_local(const LocalFrame& frame, const AabbTree::LeafTriangle& t) noexcept {
+inline LocalTriangle triangle_to_local(const LocalFrame& frame, const AabbTree::LeafTriangle& t) noexcept {
   return {frame(t.a), frame(t.b), frame(t.c)};
 }
 
@@ -68,12 +68,12 @@ GjkResult core_triangle_distance(const S& shape, const LocalTriangle& t, double 
     return r;
   } else {
     std::uint32_t hint = ~std::uint32_t{0};
-    const auto support_a = [&](const Vec3& d) { return core_support_of(shape, d, hint); };
+    const auto support_a = [&](const Vec3& d) { return shape_core_support(shape, d, hint); };
     const auto support_b = [&](const Vec3& d) -> const Vec3& {
       const double da = d.dot(t.a), db = d.dot(t.b), dc = d.dot(t.c);
       return da >= db ? (da >= dc ? t.a : t.c) : (db >= dc ? t.b : t.c);
     };
-    return gjk_distance(support_a, support_b, center_of(shape) - (t.a + t.b + t.c) / 3.0, upper,
+    return gjk_distance(support_a, support_b, shape_center(shape) - (t.a + t.b + t.c) / 3.0, upper,
                         lower);
   }
 }
@@ -95,7 +95,7 @@ bool shape_touches_triangle(const S& shape, const LocalTriangle& t, Narrowphase 
     case Narrowphase::gjk:
       break;
   }
-  const double r = rounding_of(shape);
+  const double r = shape_rounding(shape);
   const GjkResult g = core_triangle_distance(shape, t, r, r);
   return g.overlap || (!g.beyond && g.distance <= r);
 }
@@ -118,7 +118,7 @@ bool shape_triangle_gap(const S& shape, const LocalTriangle& t, double threshold
       triangle_box_separated(t.a, t.b, t.c, shape.local_bounds().inflated(std::max(threshold, 0.0)))) {
     return false;
   }
-  const double r = rounding_of(shape);
+  const double r = shape_rounding(shape);
   const GjkResult g = core_triangle_distance(shape, t, threshold + r, 0.0);
   if (g.beyond) return false;
   if (!g.overlap && g.distance > 0.0) {
@@ -136,7 +136,7 @@ bool shape_triangle_gap(const S& shape, const LocalTriangle& t, double threshold
     out.shape_point = position;
   } else {
     out.gap = -r;
-    out.shape_point = center_of(shape);
+    out.shape_point = shape_center(shape);
   }
   out.object_point = closest_point_on_triangle(out.shape_point, t.a, t.b, t.c);
   return out.gap <= threshold;
