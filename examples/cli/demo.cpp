@@ -12,6 +12,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
+#include "mesh_report.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/object.hpp"
@@ -63,17 +64,9 @@ int run_demo(const Words& words) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const std::string name = path.filename().string();
     if (args.json()) {
-      json.begin_object()
-          .field("mesh", name)
-          .field("vertices", mesh.vertices.size())
-          .field("triangles", mesh.triangles.size())
-          .field("watertight", props.watertight)
-          .field("volume", props.volume)
-          .field("area", props.surface_area)
-          .field("center_of_mass", props.center_of_mass)
-          .field("approximate_radius", props.approximate_radius)
-          .field("max_radius", props.max_radius)
-          .field("tree_nodes", object.tree().nodes().size())
+      json.begin_object().field("mesh", name);
+      write_mass_properties(json, mesh, props);
+      json.field("tree_nodes", object.tree().nodes().size())
           .field("tree_depth", object.tree().depth())
           .field("milliseconds", ms)
           .end_object();

@@ -45,20 +45,7 @@ inline std::string format_off(const TriMesh& mesh) {
   out += ' ';
   detail::append_unsigned(out, mesh.triangles.size());
   out += " 0\n";
-  for (const Vec3& p : mesh.vertices) {
-    for (int k = 0; k < 3; ++k) {
-      detail::append_double(out, p[k]);
-      out += k < 2 ? ' ' : '\n';
-    }
-  }
-  for (const Triangle& t : mesh.triangles) {
-    out += '3';
-    for (std::uint32_t index : t) {
-      out += ' ';
-      detail::append_unsigned(out, index);
-    }
-    out += '\n';
-  }
+  detail::append_ascii_mesh_body(out, mesh);
   return out;
 }
 

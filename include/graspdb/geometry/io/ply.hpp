@@ -68,20 +68,7 @@ inline std::string format_ply(const TriMesh& mesh,
   detail::append_unsigned(out, mesh.triangles.size());
   out += "\nproperty list uchar uint vertex_indices\nend_header\n";
   if (encoding == PlyEncoding::ascii) {
-    for (const Vec3& p : mesh.vertices) {
-      for (int k = 0; k < 3; ++k) {
-        detail::append_double(out, p[k]);
-        out += k < 2 ? ' ' : '\n';
-      }
-    }
-    for (const Triangle& t : mesh.triangles) {
-      out += '3';
-      for (std::uint32_t index : t) {
-        out += ' ';
-        detail::append_unsigned(out, index);
-      }
-      out += '\n';
-    }
+    detail::append_ascii_mesh_body(out, mesh);
     return out;
   }
   const bool big = encoding == PlyEncoding::binary_big_endian;

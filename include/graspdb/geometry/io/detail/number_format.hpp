@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "graspdb/geometry/trimesh.hpp"
+
 namespace graspdb::detail {
 
 /// Appends the shortest decimal form of `value` that parses back to exactly `value`.
@@ -21,6 +23,25 @@ inline void append_unsigned(std::string& out, std::uint64_t value) {
   char text[24];
   const auto result = std::to_chars(text, text + sizeof text, value);
   out.append(text, result.ptr);
+}
+
+/// Appends the body OFF and ASCII PLY share: one `x y z` line per vertex, then one `3 a b c`
+/// line per triangle (0-based indices).
+inline void append_ascii_mesh_body(std::string& out, const TriMesh& mesh) {
+  for (const Vec3& p : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) {
+      append_double(out, p[k]);
+      out += k < 2 ? ' ' : '\n';
+    }
+  }
+  for (const Triangle& t : mesh.triangles) {
+    out += '3';
+    for (std::uint32_t index : t) {
+      out += ' ';
+      append_unsigned(out, index);
+    }
+    out += '\n';
+  }
 }
 
 }  // namespace graspdb::detail
