@@ -123,7 +123,8 @@ struct Scene {
         const auto gap = shape_distance(tree, link, p, 0.005);
         if (!gap) continue;
         if (gap->distance < 0.0 && touching[kind].size() < pose_count) touching[kind].push_back(p);
-        if (gap->distance > 0.0 && near_miss[kind].size() < pose_count) near_miss[kind].push_back(p);
+        if (gap->distance > 0.0 && near_miss[kind].size() < pose_count)
+          near_miss[kind].push_back(p);
       }
     }
     // Contact and distance poses: half touching, half near misses of the box.
@@ -475,8 +476,9 @@ void BM_Fcl_Approach_Box(benchmark::State& state) {
     Pose end = start;
     end.translation().z() -= 0.1;
     fcl::ContinuousCollisionResultd result;
-    fcl::continuousCollide(f.model.get(), fcl::Transform3d::Identity(), fcl::Transform3d::Identity(),
-                           box.get(), to_fcl(start), to_fcl(end), request, result);
+    fcl::continuousCollide(f.model.get(), fcl::Transform3d::Identity(),
+                           fcl::Transform3d::Identity(), box.get(), to_fcl(start), to_fcl(end),
+                           request, result);
     contacts += result.is_collide;
   }
   state.counters["contact_rate"] = double(contacts) / double(state.iterations());

@@ -24,7 +24,8 @@ bool intersects(const AabbTree& tree, const S& shape, const Pose& pose, Narrowph
   const detail::LocalFrame frame(pose);
   for (const AabbTree::LeafTriangle& t : tree.triangles()) {
     if (detail::triangle_misses_box(t, box)) continue;
-    if (detail::shape_touches_triangle(shape, detail::triangle_to_local(frame, t), method)) return true;
+    if (detail::shape_touches_triangle(shape, detail::triangle_to_local(frame, t), method))
+      return true;
   }
   return false;
 }
@@ -37,7 +38,8 @@ std::vector<MeshContact> contacts(const AabbTree& tree, const S& shape, const Po
   for (const AabbTree::LeafTriangle& t : tree.triangles()) {
     detail::TriangleGap gap;
     if (t.normal.isZero(0.0)) continue;
-    if (!detail::shape_triangle_gap(shape, detail::triangle_to_local(frame, t), threshold, gap)) continue;
+    if (!detail::shape_triangle_gap(shape, detail::triangle_to_local(frame, t), threshold, gap))
+      continue;
     out.push_back({pose * gap.object_point, pose * gap.shape_point, -t.normal, gap.gap, t.id});
   }
   return out;
@@ -51,7 +53,8 @@ std::optional<MeshContact> distance(const AabbTree& tree, const S& shape, const 
   std::optional<MeshContact> best;
   for (const AabbTree::LeafTriangle& t : tree.triangles()) {
     detail::TriangleGap gap;
-    if (!detail::shape_triangle_gap(shape, detail::triangle_to_local(frame, t), max_distance, gap)) {
+    if (!detail::shape_triangle_gap(shape, detail::triangle_to_local(frame, t), max_distance,
+                                    gap)) {
       continue;
     }
     if (!best || gap.gap < best->distance) {

@@ -28,7 +28,8 @@ TEST(ClosestPoint, TreeFindsTheBruteForceDistanceOnRandomPoints) {
       EXPECT_NEAR((fast->point - p).norm(), fast->distance, 1e-15);
       // The point lies on the triangle reported.
       const auto [a, b, c] = mesh.corners(fast->triangle);
-      EXPECT_LT((detail::closest_point_on_triangle(fast->point, a, b, c) - fast->point).norm(), 1e-15);
+      EXPECT_LT((detail::closest_point_on_triangle(fast->point, a, b, c) - fast->point).norm(),
+                1e-15);
     }
   }
 }

@@ -22,7 +22,8 @@ namespace graspdb {
 namespace {
 
 void sort_by_triangle(std::vector<MeshContact>& c) {
-  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.triangle < b.triangle; });
+  std::sort(c.begin(), c.end(),
+            [](const auto& a, const auto& b) { return a.triangle < b.triangle; });
 }
 
 Pose at(const Vec3& p, const Mat3& r = Mat3::Identity()) {

@@ -101,7 +101,8 @@ double box_triangle_distance(const Vec3& h, const LocalTriangle& t) {
   }
   double best = std::numeric_limits<double>::infinity();
   for (const Vec3& c : corners) best = std::min(best, point_triangle_distance(c, t));
-  for (const Vec3& v : {t.a, t.b, t.c}) best = std::min(best, (v.cwiseAbs() - h).cwiseMax(0.0).norm());
+  for (const Vec3& v : {t.a, t.b, t.c})
+    best = std::min(best, (v.cwiseAbs() - h).cwiseMax(0.0).norm());
   for (int i = 0; i < 8; ++i) {
     for (int k = 0; k < 3; ++k) {
       if (i & (1 << k)) continue;
@@ -298,7 +299,8 @@ TEST(CcdAdapter, GjkAndMprAgreeOnPosedShapePairs) {
                 return Vec3(rb * detail::shape_core_support(b, rb.transpose() * d, hb) + tb);
               };
               const detail::GjkResult g = detail::gjk_distance(
-                  sa, sb, Vec3(ra * detail::shape_center(a) + ta - rb * detail::shape_center(b) - tb),
+                  sa, sb,
+                  Vec3(ra * detail::shape_center(a) + ta - rb * detail::shape_center(b) - tb),
                   std::numeric_limits<double>::infinity(), 0.0);
               const double gap = (g.overlap ? 0.0 : g.distance) - detail::shape_rounding(a) -
                                  detail::shape_rounding(b);

@@ -3,8 +3,8 @@
 /// Does a convex shape at a pose touch a mesh's surface? The tree culls with the shape's
 /// tight world box and its own box in its frame, each surviving triangle's box is checked
 /// against the world box and the triangle against the local box (separating axes), then
-/// the chosen narrowphase decides. Only the surface counts: a shape wholly inside a closed mesh does
-/// not touch it (motion queries start outside and stop at the surface, so they never get
+/// the chosen narrowphase decides. Only the surface counts: a shape wholly inside a closed mesh
+/// does not touch it (motion queries start outside and stop at the surface, so they never get
 /// there). Safe to call from many threads on one tree; never allocates.
 
 #include "graspdb/collision/detail/shape_triangle.hpp"
@@ -39,7 +39,8 @@ bool intersects(const AabbTree& tree, const S& shape, const Pose& pose,
     for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
       const AabbTree::LeafTriangle& t = triangles[i];
       if (detail::triangle_misses_box(t, box)) continue;
-      if (detail::shape_touches_triangle(shape, detail::triangle_to_local(frame, t), method)) return true;
+      if (detail::shape_touches_triangle(shape, detail::triangle_to_local(frame, t), method))
+        return true;
     }
   }
   return false;

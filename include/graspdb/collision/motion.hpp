@@ -78,7 +78,8 @@ namespace detail {
 /// sqrt(3 - trace(Rb Ra^T)).
 inline double motion_bound(const Pose& a, const Pose& b, double radius) noexcept {
   const double trace = b.linear().cwiseProduct(a.linear()).sum();
-  return (b.translation() - a.translation()).norm() + std::sqrt(std::max(0.0, 3.0 - trace)) * radius;
+  return (b.translation() - a.translation()).norm() +
+         std::sqrt(std::max(0.0, 3.0 - trace)) * radius;
 }
 
 inline void check_motion_options(const MotionOptions& options) {
@@ -125,7 +126,8 @@ class MotionModel {
     if (speed_ >= 0.0) return (1.0 - t) * speed_;
     if (knots_.empty()) tabulate();
     const auto k = std::min<std::size_t>(knot_count - 1, static_cast<std::size_t>(t * knot_count));
-    return bound(t, static_cast<double>(k + 1) / knot_count, i) + knots_[i * (knot_count + 1) + k + 1];
+    return bound(t, static_cast<double>(k + 1) / knot_count, i) +
+           knots_[i * (knot_count + 1) + k + 1];
   }
 
   /// The shape touching the mesh at t (trying `first` first), or MotionResult::none.

@@ -22,10 +22,9 @@ struct PlacedShape {
 
 /// The index of the first shape of `shapes` that touches the mesh when the set's frame is
 /// at `pose` (object frame); nullopt when none does.
-inline std::optional<std::size_t> first_intersecting(const AabbTree& tree,
-                                                     std::span<const PlacedShape> shapes,
-                                                     const Pose& pose,
-                                                     Narrowphase method = Narrowphase::gjk) noexcept {
+inline std::optional<std::size_t> first_intersecting(
+    const AabbTree& tree, std::span<const PlacedShape> shapes, const Pose& pose,
+    Narrowphase method = Narrowphase::gjk) noexcept {
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     if (intersects(tree, shapes[i].shape, pose * shapes[i].offset, method)) return i;
   }

@@ -34,7 +34,8 @@ struct LocalTriangle {
   Vec3 a, b, c;
 };
 
-inline LocalTriangle triangle_to_local(const LocalFrame& frame, const AabbTree::LeafTriangle& t) noexcept {
+inline LocalTriangle triangle_to_local(const LocalFrame& frame,
+                                       const AabbTree::LeafTriangle& t) noexcept {
   return {frame(t.a), frame(t.b), frame(t.c)};
 }
 
@@ -115,7 +116,8 @@ template <ConvexShape S>
 bool shape_triangle_gap(const S& shape, const LocalTriangle& t, double threshold,
                         TriangleGap& out) noexcept {
   if (std::isfinite(threshold) &&
-      triangle_box_separated(t.a, t.b, t.c, shape.local_bounds().inflated(std::max(threshold, 0.0)))) {
+      triangle_box_separated(t.a, t.b, t.c,
+                             shape.local_bounds().inflated(std::max(threshold, 0.0)))) {
     return false;
   }
   const double r = shape_rounding(shape);
