@@ -51,7 +51,8 @@ struct PolytopeResult {
   PolytopeOutcome outcome = PolytopeOutcome::failed;
   /// The certified epsilon when `converged`.
   double epsilon = 0.0;
-  /// Outward unit normal of the certifying facet.
+  /// The unit direction d of the smallest support value found: h(d) is within the tolerance
+  /// of epsilon, so d is the outward normal of a facet of H nearest the origin.
   Wrench normal = Wrench::Zero();
   /// Points added to the start simplex.
   int iterations = 0;
@@ -98,6 +99,7 @@ class ExpandingPolytope {
     }
 
     double upper = std::numeric_limits<double>::infinity();
+    Wrench upper_normal = Wrench::Zero();
     for (int step = 0; step <= n; ++step) {
       const std::int32_t id = pop();
       if (id < 0) return result;
@@ -114,7 +116,10 @@ class ExpandingPolytope {
       Eigen::Index farthest = 0;
       support_.noalias() = normal.transpose() * w;
       const double support = support_.maxCoeff(&farthest);
-      upper = std::min(upper, support);
+      if (support < upper) {
+        upper = support;
+        upper_normal = normal;
+      }
       if (upper <= margin) {
         result.outcome = PolytopeOutcome::origin_outside;
         return result;
@@ -123,7 +128,7 @@ class ExpandingPolytope {
         result.outcome =
             f.offset > margin ? PolytopeOutcome::converged : PolytopeOutcome::origin_outside;
         result.epsilon = f.offset;
-        result.normal = normal;
+        result.normal = upper_normal;
         result.facets = static_cast<int>(facets_.size());
         return result;
       }
