@@ -46,12 +46,19 @@ const char* model_name(Model m) {
   return m == Model::point8 ? "point8" : m == Model::soft8 ? "soft8" : "point16";
 }
 
-std::vector<Contact> sphere_grasp(std::mt19937_64& rng, int contacts, double mu) {
+// Draws in a fixed order, so the list is the same whatever the compiler.
+Vec3 gaussian3(std::mt19937_64& rng) {
   std::normal_distribution<double> gauss;
+  Vec3 v;
+  for (int k = 0; k < 3; ++k) v[k] = gauss(rng);
+  return v;
+}
+
+std::vector<Contact> sphere_grasp(std::mt19937_64& rng, int contacts, double mu) {
   std::vector<Contact> out;
   for (int i = 0; i < contacts; ++i) {
-    const Vec3 p = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    out.push_back(make_contact(p, -p + 0.4 * Vec3(gauss(rng), gauss(rng), gauss(rng)), mu));
+    const Vec3 p = gaussian3(rng).normalized();
+    out.push_back(make_contact(p, -p + 0.4 * gaussian3(rng), mu));
   }
   return out;
 }

@@ -32,7 +32,9 @@ TEST(ContactFrame, IsOrthonormalAndRightHandedForRandomNormals) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> gauss;
   for (int i = 0; i < 1000; ++i) {
-    const Vec3 n = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    Vec3 n;
+    for (int k = 0; k < 3; ++k) n[k] = gauss(rng);
+    n.normalize();
     const Mat3 f = contact_frame(n);
     EXPECT_LT((f.transpose() * f - Mat3::Identity()).norm(), 1e-14);
     EXPECT_NEAR(f.determinant(), 1.0, 1e-14);

@@ -23,16 +23,23 @@ std::vector<Wrench> wrenches_of(const M& model, const Contact& c, const WrenchFr
   return out;
 }
 
-Contact some_contact(std::mt19937_64& rng, double mu) {
+// Draws in a fixed order, so the sequences do not depend on argument evaluation order.
+Eigen::Vector4d gaussian4(std::mt19937_64& rng) {
   std::normal_distribution<double> gauss;
-  const Vec3 p(gauss(rng), gauss(rng), gauss(rng));
-  const Vec3 n(gauss(rng), gauss(rng), gauss(rng));
+  Eigen::Vector4d v;
+  for (int k = 0; k < 4; ++k) v[k] = gauss(rng);
+  return v;
+}
+
+Contact some_contact(std::mt19937_64& rng, double mu) {
+  const Vec3 p = gaussian4(rng).head<3>();
+  const Vec3 n = gaussian4(rng).head<3>();
   return make_contact(p, n, mu);
 }
 
 Mat3 some_rotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> gauss;
-  return Quat(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized().toRotationMatrix();
+  const Eigen::Vector4d q = gaussian4(rng);
+  return Quat(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
 // The moment about the normal that a wrench carries beyond (p - c) x f: m_n = r tau . n - that.

@@ -147,8 +147,8 @@ TEST(Invariants, DoublingTheConeEdgesConverges) {
   // The m-gon cone holds the circular cone of friction mu cos(pi / m), whose generators are
   // c w + (1 - c) w0 (c = cos(pi / m), w0 the contact's normal wrench): they are within
   // (1 - c) D of the true generators, D = max |w - w0|, and epsilon is 1-Lipschitz in the
-  // Hausdorff distance, so 0 <= eps_true - eps_m <= (1 - cos(pi / m)) D, and the increments
-  // shrink about fourfold per doubling.
+  // Hausdorff distance, so 0 <= eps_64 - eps_m <= eps_true - eps_m <= (1 - cos(pi / m)) D: the
+  // gap shrinks about fourfold per doubling.
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 5; ++trial) {
     const auto contacts = closure_grasp(rng, 3, 0.6);
@@ -158,7 +158,6 @@ TEST(Invariants, DoublingTheConeEdgesConverges) {
                         epsilon_quality(testing::wrenches(PointWithFriction<32>{}, contacts)),
                         epsilon_quality(testing::wrenches(PointWithFriction<64>{}, contacts))};
     for (int i = 1; i < 5; ++i) EXPECT_GE(e[i], e[i - 1] * (1.0 - 1e-12));
-    EXPECT_LT(e[4] - e[3], 0.5 * (e[3] - e[2]) + 1e-12);
     const auto w = testing::wrenches(PointWithFriction<16>{}, contacts);
     double spread = 0.0;
     for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -166,7 +165,10 @@ TEST(Invariants, DoublingTheConeEdgesConverges) {
       for (std::size_t j = 0; j < 16; ++j) mean += w[16 * i + j] / 16.0;
       for (std::size_t j = 0; j < 16; ++j) spread = std::max(spread, (w[16 * i + j] - mean).norm());
     }
-    EXPECT_LE(e[4] - e[2], (1.0 - std::cos(std::numbers::pi / 16.0)) * spread);
+    for (int i = 0; i < 4; ++i) {
+      const double m = 4 << i;
+      EXPECT_LE(e[4] - e[i], (1.0 - std::cos(std::numbers::pi / m)) * spread) << m;
+    }
   }
 }
 

@@ -13,9 +13,13 @@
 
 namespace graspdb::testing {
 
+// Draws in a fixed order (function arguments are evaluated in an unspecified order, which
+// would make the sequences differ between compilers).
 inline Vec3 gaussian3(std::mt19937_64& rng) {
   std::normal_distribution<double> gauss;
-  return Vec3(gauss(rng), gauss(rng), gauss(rng));
+  Vec3 v;
+  for (int k = 0; k < 3; ++k) v[k] = gauss(rng);
+  return v;
 }
 
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -111,7 +115,8 @@ inline std::vector<Wrench> random_set(std::mt19937_64& rng, Family family) {
       for (int i = 0; i < 4; ++i) {
         const double a = uniform(rng, 0.0, 6.283185307179586);
         const Vec3 p(std::cos(a), std::sin(a), lift * uniform(rng, -1.0, 1.0));
-        const Vec3 tilt(0.3 * uniform(rng, -1.0, 1.0), 0.3 * uniform(rng, -1.0, 1.0), 0.0);
+        const double tx = 0.3 * uniform(rng, -1.0, 1.0);
+        const Vec3 tilt(tx, 0.3 * uniform(rng, -1.0, 1.0), 0.0);
         contacts.push_back(make_contact(p, -p + tilt, uniform(rng, 0.2, 1.0)));
       }
       return wrenches(PointWithFriction<4>{}, contacts);
