@@ -99,6 +99,7 @@ class ExpandingPolytope {
     }
 
     double upper = std::numeric_limits<double>::infinity();
+    upper_ = upper;
     Wrench upper_normal = Wrench::Zero();
     for (int step = 0; step <= n; ++step) {
       const std::int32_t id = pop();
@@ -119,6 +120,7 @@ class ExpandingPolytope {
       if (support < upper) {
         upper = support;
         upper_normal = normal;
+        upper_ = upper;
       }
       if (upper <= margin) {
         result.outcome = PolytopeOutcome::origin_outside;
@@ -308,7 +310,11 @@ class ExpandingPolytope {
     }
 
     for (const std::int32_t v : visible_) facets_[static_cast<std::size_t>(v)].alive = false;
-    for (std::size_t id = first_new; id < facets_.size(); ++id) push(static_cast<std::int32_t>(id));
+    // Epsilon is at most the best support value so far, and the loop ends once the heap's
+    // smallest offset reaches it: facets beyond it never need to come out of the heap.
+    for (std::size_t id = first_new; id < facets_.size(); ++id) {
+      if (facets_[id].offset <= upper_ + 1e3 * tol_) push(static_cast<std::int32_t>(id));
+    }
     return true;
   }
 
@@ -327,6 +333,7 @@ class ExpandingPolytope {
   Eigen::RowVectorXd support_;
   Wrench center_ = Wrench::Zero();
   double tol_ = 0.0;
+  double upper_ = 0.0;
   std::uint32_t stamp_ = 0;
 };
 
