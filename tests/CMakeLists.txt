@@ -38,3 +38,18 @@ set_tests_properties(downstream.find_package PROPERTIES LABELS downstream)
 if(TARGET graspdb_cli)
   add_subdirectory(cli)
 endif()
+
+# Every public header compiles on its own: one translation unit per header, compiled only
+# (an object library), so a missing include fails the build.
+file(GLOB_RECURSE GRASPDB_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/graspdb/*.hpp)
+set(header_units)
+foreach(header IN LISTS GRASPDB_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER ${header} unit)
+  set(unit_file ${CMAKE_CURRENT_BINARY_DIR}/standalone_headers/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit_file} CONTENT "#include <${header}>\n")
+  list(APPEND header_units ${unit_file})
+endforeach()
+add_library(test_standalone_headers OBJECT ${header_units})
+target_link_libraries(test_standalone_headers PRIVATE graspdb::graspdb)
+graspdb_set_warnings(test_standalone_headers)
