@@ -15,6 +15,7 @@
 
 #include "graspdb/quality/detail/closure_test.hpp"
 #include "graspdb/quality/detail/hull_epsilon.hpp"
+#include "graspdb/quality/detail/screen.hpp"
 #include "graspdb/quality/scratch.hpp"
 #include "graspdb/quality/status.hpp"
 
@@ -32,15 +33,11 @@ struct ClosureResult {
 inline ClosureResult form_closure(std::span<const Wrench> wrenches,
                                   QualityScratch& scratch) noexcept {
   ClosureResult result;
-  const detail::WrenchSetCheck check = detail::check_wrench_set(wrenches);
-  result.status = check.status;
-  if (check.status != QualityStatus::ok) return result;
-  const detail::WrenchColumns w = detail::columns(wrenches);
   QualityScratch::Buffers& b = scratch.buffers();
-  const detail::AffineSpan span = detail::affine_span(w, closure_margin * check.scale, b.residual);
-  result.status = span.status;
-  if (span.status != QualityStatus::ok) return result;
-  switch (detail::closure_verdict(w, check.scale, b.nnls)) {
+  const detail::ScreenedSet set = detail::screen_wrench_set(wrenches, b.residual);
+  result.status = set.status;
+  if (set.status != QualityStatus::ok) return result;
+  switch (detail::closure_verdict(detail::columns(wrenches), set.scale, b.nnls)) {
     case detail::ClosureVerdict::closure:
       result.form_closure = true;
       result.status = QualityStatus::ok;
@@ -51,7 +48,7 @@ inline ClosureResult form_closure(std::span<const Wrench> wrenches,
     case detail::ClosureVerdict::uncertain:
       break;
   }
-  result.status = detail::exact_epsilon(wrenches, check.scale, span, scratch).status;
+  result.status = detail::exact_epsilon(wrenches, set.scale, set.span, scratch).status;
   result.form_closure = result.status == QualityStatus::ok;
   return result;
 }

@@ -18,6 +18,7 @@
 
 #include "graspdb/quality/detail/closure_test.hpp"
 #include "graspdb/quality/detail/hull_epsilon.hpp"
+#include "graspdb/quality/detail/screen.hpp"
 #include "graspdb/quality/scratch.hpp"
 #include "graspdb/quality/status.hpp"
 
@@ -49,20 +50,17 @@ struct EpsilonResult {
 inline EpsilonResult epsilon_quality(std::span<const Wrench> wrenches,
                                      QualityScratch& scratch) noexcept {
   EpsilonResult result;
-  const detail::WrenchSetCheck check = detail::check_wrench_set(wrenches);
-  result.status = check.status;
-  if (check.status != QualityStatus::ok) return result;
-  const detail::WrenchColumns w = detail::columns(wrenches);
   QualityScratch::Buffers& b = scratch.buffers();
-  const detail::AffineSpan span = detail::affine_span(w, closure_margin * check.scale, b.residual);
-  result.status = span.status;
-  if (span.status != QualityStatus::ok) return result;
-  if (detail::closure_verdict(w, check.scale, b.nnls) == detail::ClosureVerdict::not_closure) {
+  const detail::ScreenedSet set = detail::screen_wrench_set(wrenches, b.residual);
+  result.status = set.status;
+  if (set.status != QualityStatus::ok) return result;
+  if (detail::closure_verdict(detail::columns(wrenches), set.scale, b.nnls) ==
+      detail::ClosureVerdict::not_closure) {
     result.status = QualityStatus::origin_outside;
     result.method = EpsilonMethod::closure_test;
     return result;
   }
-  const detail::ExactEpsilon exact = detail::exact_epsilon(wrenches, check.scale, span, scratch);
+  const detail::ExactEpsilon exact = detail::exact_epsilon(wrenches, set.scale, set.span, scratch);
   result.status = exact.status;
   result.epsilon = exact.epsilon;
   result.method = exact.method == detail::ExactMethod::qhull ? EpsilonMethod::qhull
@@ -80,15 +78,11 @@ inline double epsilon_quality(std::span<const Wrench> wrenches) {
 /// Same checks, same closure margin and the same status as `epsilon_quality`.
 inline EpsilonResult epsilon_quality_qhull(std::span<const Wrench> wrenches) noexcept {
   EpsilonResult result;
-  const detail::WrenchSetCheck check = detail::check_wrench_set(wrenches);
-  result.status = check.status;
-  if (check.status != QualityStatus::ok) return result;
   detail::WrenchMatrix residual;
-  const detail::AffineSpan span =
-      detail::affine_span(detail::columns(wrenches), closure_margin * check.scale, residual);
-  result.status = span.status;
-  if (span.status != QualityStatus::ok) return result;
-  const detail::HullMeasures m = detail::qhull_measures(wrenches, check.scale, false);
+  const detail::ScreenedSet set = detail::screen_wrench_set(wrenches, residual);
+  result.status = set.status;
+  if (set.status != QualityStatus::ok) return result;
+  const detail::HullMeasures m = detail::qhull_measures(wrenches, set.scale, false);
   result.status = m.status;
   result.epsilon = m.epsilon;
   result.method = EpsilonMethod::qhull;

@@ -8,6 +8,7 @@
 #include <span>
 
 #include "graspdb/quality/detail/hull_epsilon.hpp"
+#include "graspdb/quality/detail/screen.hpp"
 #include "graspdb/quality/status.hpp"
 
 namespace graspdb {
@@ -30,15 +31,11 @@ struct HullQuality {
 /// context per call).
 inline HullQuality hull_quality(std::span<const Wrench> wrenches, bool with_volume = true) noexcept {
   HullQuality q;
-  const detail::WrenchSetCheck check = detail::check_wrench_set(wrenches);
-  q.status = check.status;
-  if (check.status != QualityStatus::ok) return q;
   detail::WrenchMatrix residual;
-  const detail::AffineSpan span =
-      detail::affine_span(detail::columns(wrenches), closure_margin * check.scale, residual);
-  q.status = span.status;
-  if (span.status != QualityStatus::ok) return q;
-  const detail::HullMeasures m = detail::qhull_measures(wrenches, check.scale, with_volume);
+  const detail::ScreenedSet set = detail::screen_wrench_set(wrenches, residual);
+  q.status = set.status;
+  if (set.status != QualityStatus::ok) return q;
+  const detail::HullMeasures m = detail::qhull_measures(wrenches, set.scale, with_volume);
   q.status = m.status;
   q.epsilon = m.epsilon;
   q.volume = m.volume;
