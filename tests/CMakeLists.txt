@@ -5,7 +5,7 @@ include(GoogleTest)
 # module's tests are built only from its own folder. Every folder mirrors include/graspdb/.
 file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz support data cli CMakeLists.txt)
+list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz data cli CMakeLists.txt)
 foreach(module IN LISTS GRASPDB_TEST_MODULES)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     continue()
@@ -16,7 +16,6 @@ foreach(module IN LISTS GRASPDB_TEST_MODULES)
     set(target test_${module}_${stem})
     graspdb_add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${target} PRIVATE
       GRASPDB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
