@@ -20,7 +20,7 @@ struct Subcommand {
 };
 
 constexpr Subcommand subcommands[] = {
-    {"demo", "demo [--json]", graspdb::cli::run_demo},
+    {"demo", "demo [--data DIR] [--json]", graspdb::cli::run_demo},
     {"massprops", "massprops MESH [--scale S] [--json]", graspdb::cli::run_massprops},
     {"quality",
      "quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R] "
