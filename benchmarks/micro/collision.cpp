@@ -196,9 +196,10 @@ void intersect_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Intersect<true>)->Name("BM_Intersect_Touching")->Apply(intersect_args);
 BENCHMARK(BM_Intersect<false>)->Name("BM_Intersect_NearMiss")->Apply(intersect_args);
 
-void BM_Contacts_Capsule(benchmark::State& state) {
+/// Contacts within the threshold of `link` at a different seeded pose each call.
+template <class Link>
+void run_contacts(benchmark::State& state, const Link& link) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  const Capsule link(capsule_radius, capsule_half_length);
   std::vector<MeshContact> out;
   std::size_t i = 0, found = 0;
   const std::size_t before = allocations.load();
@@ -208,22 +209,14 @@ void BM_Contacts_Capsule(benchmark::State& state) {
   }
   state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contacts"] = double(found) / double(state.iterations());
+}
+
+void BM_Contacts_Capsule(benchmark::State& state) {
+  run_contacts(state, Capsule(capsule_radius, capsule_half_length));
 }
 BENCHMARK(BM_Contacts_Capsule)->Apply(sizes);
 
-void BM_Contacts_Box(benchmark::State& state) {
-  Scene& s = scene(static_cast<int>(state.range(0)));
-  const Box link(link_half);
-  std::vector<MeshContact> out;
-  std::size_t i = 0, found = 0;
-  const std::size_t before = allocations.load();
-  for (auto _ : state) {
-    find_contacts(s.tree, link, s.any[i++ % pose_count], contact_threshold, out);
-    found += out.size();
-  }
-  state.counters["allocs"] = allocations_per_call(state, before);
-  state.counters["contacts"] = double(found) / double(state.iterations());
-}
+void BM_Contacts_Box(benchmark::State& state) { run_contacts(state, Box(link_half)); }
 BENCHMARK(BM_Contacts_Box)->Apply(sizes);
 
 void BM_Distance_Box(benchmark::State& state) {
