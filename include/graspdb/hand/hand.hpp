@@ -1,0 +1,315 @@
+#pragma once
+/// \file
+/// `Hand<H>`: the model every hand algorithm runs on, built once from a hand policy's tables
+/// (concepts.hpp). It checks the tables, precomputes the constant part of each DH row, flattens
+/// the link geometry into one array of convex shapes, and derives what the motion queries
+/// need: which joints move which links, how far a link can move per radian of each joint,
+/// and which link pairs may collide. Immutable after construction, so one `Hand` serves any
+/// number of threads.
+///
+/// Frames: link poses are in the palm frame (the hand's base); a `HandState` places the
+/// approach frame in the object frame, and `palm_pose(state)` the palm.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "graspdb/core/error.hpp"
+#include "graspdb/hand/concepts.hpp"
+#include "graspdb/hand/spec.hpp"
+
+namespace graspdb {
+
+template <HandModel H>
+class Hand {
+ public:
+  using Policy = H;
+  static constexpr int dof = H::dof;
+  static constexpr int eigengrasp_dim = H::eigengrasp_dim;
+  static constexpr int joint_count = H::joint_count;
+  static constexpr int link_count = H::link_count;
+  static constexpr int chain_count = H::chain_count;
+
+  /// DOF values (rad, or m for prismatic DOFs).
+  using Dofs = Eigen::Matrix<double, dof, 1>;
+  /// Eigengrasp amplitudes.
+  using Amplitudes = Eigen::Matrix<double, eigengrasp_dim, 1>;
+  /// Joint values `ratio * q` (before the DH offset).
+  using JointValues = Eigen::Matrix<double, joint_count, 1>;
+  using EigengraspBasis = Eigen::Matrix<double, dof, eigengrasp_dim>;
+  /// Pose of every link in the palm frame, palm first.
+  using LinkPoses = std::array<Pose, link_count>;
+
+  /// Throws `Error` naming the hand and the table entry when the policy's tables are
+  /// inconsistent (sizes, indices, limits, empty geometry, non-finite values).
+  Hand() : links_(H::links()), approach_frame_(H::approach_frame()) {
+    validate();
+    precompute();
+  }
+
+  static constexpr std::string_view name() noexcept { return H::name; }
+
+  // --- DOFs and joints --------------------------------------------------------------------
+
+  const DofSpec& dof_spec(int d) const noexcept { return H::dofs[static_cast<std::size_t>(d)]; }
+  const JointSpec& joint(int j) const noexcept { return H::joints[static_cast<std::size_t>(j)]; }
+  const Dofs& lower() const noexcept { return lower_; }
+  const Dofs& upper() const noexcept { return upper_; }
+  /// Autograsp's velocity factor per DOF (DofSpec::velocity).
+  const Dofs& velocity() const noexcept { return velocity_; }
+
+  /// `q` clamped into the DOF limits.
+  Dofs clamp(const Dofs& q) const noexcept { return q.cwiseMax(lower_).cwiseMin(upper_); }
+
+  /// Joint values that follow the DOFs: `ratio * q` for every joint.
+  JointValues joint_values(const Dofs& q) const noexcept {
+    JointValues v;
+    for (int j = 0; j < joint_count; ++j) v[j] = joint(j).ratio * q[joint(j).dof];
+    return v;
+  }
+
+  /// The joints of chain `c`: indices [first, last).
+  std::pair<int, int> chain_joints(int c) const noexcept {
+    return chain_joints_[static_cast<std::size_t>(c)];
+  }
+
+  // --- links and geometry -----------------------------------------------------------------
+
+  std::span<const LinkSpec> links() const noexcept { return links_; }
+  const LinkSpec& link(int k) const noexcept { return links_[static_cast<std::size_t>(k)]; }
+  /// Every link's shapes, link after link, each placed in its link's frame.
+  std::span<const PlacedShape> shapes() const noexcept { return shapes_; }
+  /// The shapes of link k: indices [first, last) into `shapes()`.
+  std::pair<int, int> link_shapes(int k) const noexcept {
+    return link_shapes_[static_cast<std::size_t>(k)];
+  }
+  /// The link each shape belongs to.
+  int shape_link(int s) const noexcept { return shape_link_[static_cast<std::size_t>(s)]; }
+  /// Radius of a ball about link k's frame origin containing its shapes (m).
+  double link_radius(int k) const noexcept { return link_radius_[static_cast<std::size_t>(k)]; }
+  /// Whether joint j moves link k (j is in k's chain, at or before k's joint).
+  bool moves(int j, int k) const noexcept {
+    const int kj = link(k).joint;
+    return kj >= 0 && joint(j).chain == link(k).chain && j <= kj;
+  }
+  /// An upper bound on how far any point of link k moves per unit change of joint j's value
+  /// (m/rad for revolute joints: the largest distance from j's axis to k's points over all
+  /// postures; 1 for prismatic joints); 0 when j does not move k.
+  double reach(int j, int k) const noexcept {
+    return reach_[static_cast<std::size_t>(j) * link_count + static_cast<std::size_t>(k)];
+  }
+  /// Link pairs tested for self-collision (LinkSpec::collides_with_palm, different chains).
+  std::span<const std::pair<int, int>> collision_pairs() const noexcept { return pairs_; }
+  /// The link carried last by each chain (the fingertip).
+  int chain_tip(int c) const noexcept { return chain_tip_[static_cast<std::size_t>(c)]; }
+
+  // --- eigengrasps and approach -----------------------------------------------------------
+
+  const EigengraspBasis& eigengrasp_basis() const noexcept { return basis_; }
+  /// The eigengrasp origin clamped into the DOF limits (GraspIt!'s `checkOrigin`).
+  const Dofs& eigengrasp_origin() const noexcept { return origin_; }
+  /// The approach frame in the palm frame; its z axis is the approach direction.
+  const Pose& approach_frame() const noexcept { return approach_frame_; }
+  const Vec3 approach_direction() const noexcept { return approach_frame_.linear().col(2); }
+
+  // --- kinematics -------------------------------------------------------------------------
+
+  /// Link poses in the palm frame for joint values `v`.
+  void forward_kinematics(const JointValues& v, LinkPoses& out) const noexcept {
+    out[0] = Pose::Identity();
+    for (int c = 0; c < chain_count; ++c) {
+      Pose t = chain_base_[static_cast<std::size_t>(c)];
+      const auto [first, last] = chain_joints(c);
+      for (int j = first; j < last; ++j) {
+        t = t * joint_transform(j, v[j]);
+        const int k = joint_link_[static_cast<std::size_t>(j)];
+        if (k >= 0) out[static_cast<std::size_t>(k)] = t;
+      }
+    }
+  }
+
+  /// The transform of joint j's DH row at joint value `value`.
+  Pose joint_transform(int j, double value) const noexcept {
+    const JointSpec& s = joint(j);
+    Pose rz = Pose::Identity();
+    if (s.kind == JointKind::revolute) {
+      rz.linear() = Eigen::AngleAxisd(value + s.offset, Vec3::UnitZ()).toRotationMatrix();
+    } else {
+      rz.linear() = Eigen::AngleAxisd(s.offset, Vec3::UnitZ()).toRotationMatrix();
+      rz.translation().z() = value;
+    }
+    return rz * fixed_[static_cast<std::size_t>(j)];
+  }
+
+ private:
+  [[noreturn]] static void fail(const std::string& where, const std::string& why) {
+    throw Error(std::string("hand '") + std::string(H::name) + "'", where, why);
+  }
+
+  void validate() const {
+    for (int d = 0; d < dof; ++d) {
+      const DofSpec& s = dof_spec(d);
+      if (!(std::isfinite(s.lower) && std::isfinite(s.upper) && s.lower <= s.upper &&
+            std::isfinite(s.velocity))) {
+        fail("dof " + std::to_string(d), "limits must be finite with lower <= upper");
+      }
+    }
+    int previous_chain = 0;
+    for (int j = 0; j < joint_count; ++j) {
+      const JointSpec& s = joint(j);
+      const std::string where = "joint " + std::to_string(j);
+      if (s.chain < 0 || s.chain >= chain_count) fail(where, "chain index out of range");
+      if (s.chain < previous_chain) fail(where, "joints must be listed chain by chain");
+      previous_chain = s.chain;
+      if (s.dof < 0 || s.dof >= dof) fail(where, "dof index out of range");
+      if (!(std::isfinite(s.ratio) && s.ratio != 0.0 && std::isfinite(s.offset) &&
+            std::isfinite(s.d) && std::isfinite(s.a) && std::isfinite(s.alpha) &&
+            std::isfinite(s.lower) && std::isfinite(s.upper) && s.lower <= s.upper)) {
+        fail(where, "needs a non-zero finite ratio, finite DH values and lower <= upper");
+      }
+    }
+    if (links_.size() != static_cast<std::size_t>(link_count)) {
+      fail("links()", "has " + std::to_string(links_.size()) + " links, link_count is " +
+                          std::to_string(link_count));
+    }
+    if (links_[0].joint != -1) fail("link 0", "must be the palm (joint -1)");
+    for (int k = 0; k < link_count; ++k) {
+      const LinkSpec& l = link(k);
+      const std::string where = "link " + std::to_string(k) + " '" + std::string(l.name) + "'";
+      if (l.shapes.empty()) fail(where, "has no shapes");
+      if (!(std::isfinite(l.mu) && l.mu >= 0.0)) fail(where, "mu must be finite and >= 0");
+      if (k > 0) {
+        if (l.joint < 0 || l.joint >= joint_count) fail(where, "joint index out of range");
+        if (joint(l.joint).chain != l.chain) fail(where, "chain differs from its joint's");
+        for (int m = 1; m < k; ++m) {
+          if (link(m).joint == l.joint) fail(where, "shares its joint with another link");
+        }
+      }
+    }
+    const EigengraspBasis basis = H::eigengrasp_basis();
+    const Dofs origin = H::eigengrasp_origin();
+    if (!basis.allFinite() || !origin.allFinite()) fail("eigengrasps", "not finite");
+    for (int e = 0; e < eigengrasp_dim; ++e) {
+      if (!(basis.col(e).norm() > 1e-12)) fail("eigengrasp " + std::to_string(e), "is zero");
+    }
+    Eigen::FullPivLU<EigengraspBasis> lu(basis);
+    if (lu.rank() != eigengrasp_dim) fail("eigengrasps", "are linearly dependent");
+    if (!approach_frame_.matrix().allFinite()) fail("approach_frame()", "not finite");
+  }
+
+  void precompute() {
+    for (int d = 0; d < dof; ++d) {
+      lower_[d] = dof_spec(d).lower;
+      upper_[d] = dof_spec(d).upper;
+      velocity_[d] = dof_spec(d).velocity;
+    }
+    // A DOF's limits are also those its joints' limits allow (GraspIt!'s DOF::updateMinMax).
+    for (int j = 0; j < joint_count; ++j) {
+      const JointSpec& s = joint(j);
+      const double a = s.lower / s.ratio, b = s.upper / s.ratio;
+      lower_[s.dof] = std::max(lower_[s.dof], std::min(a, b));
+      upper_[s.dof] = std::min(upper_[s.dof], std::max(a, b));
+    }
+    for (int d = 0; d < dof; ++d) {
+      if (lower_[d] > upper_[d]) fail("dof " + std::to_string(d), "its joints' limits exclude each other");
+    }
+    basis_ = H::eigengrasp_basis();
+    for (int e = 0; e < eigengrasp_dim; ++e) basis_.col(e).normalize();
+    origin_ = clamp(H::eigengrasp_origin());
+
+    for (int c = 0; c < chain_count; ++c) {
+      const ChainSpec& s = H::chains[static_cast<std::size_t>(c)];
+      Pose base = Pose::Identity();
+      base.translation() = Vec3(s.translation[0], s.translation[1], s.translation[2]);
+      base.linear() = rotation_from(s.rotation);
+      chain_base_[static_cast<std::size_t>(c)] = base;
+      chain_joints_[static_cast<std::size_t>(c)] = {joint_count, joint_count};
+    }
+    for (int j = joint_count; j-- > 0;) chain_joints_[static_cast<std::size_t>(joint(j).chain)].first = j;
+    for (int j = 0; j < joint_count; ++j) {
+      auto& range = chain_joints_[static_cast<std::size_t>(joint(j).chain)];
+      range.second = j + 1;
+      const JointSpec& s = joint(j);
+      Pose f = Pose::Identity();
+      f.translation() = Vec3(s.a, 0.0, s.d);
+      f.linear() = Eigen::AngleAxisd(s.alpha, Vec3::UnitX()).toRotationMatrix();
+      fixed_[static_cast<std::size_t>(j)] = f;
+      joint_link_[static_cast<std::size_t>(j)] = -1;
+    }
+    for (auto& range : chain_joints_) {
+      if (range.first == joint_count) range.second = joint_count;
+    }
+    chain_tip_.fill(0);
+    for (int k = 0; k < link_count; ++k) {
+      const LinkSpec& l = link(k);
+      if (k > 0) {
+        joint_link_[static_cast<std::size_t>(l.joint)] = k;
+        const int tip = chain_tip_[static_cast<std::size_t>(l.chain)];
+        if (tip == 0 || link(tip).joint < l.joint) chain_tip_[static_cast<std::size_t>(l.chain)] = k;
+      }
+      const int first = static_cast<int>(shapes_.size());
+      double radius = 0.0;
+      for (const PlacedShape& p : l.shapes) {
+        shapes_.push_back(p);
+        shape_link_.push_back(k);
+        const double r = std::visit([](const auto& s) { return s.bounding_radius(); }, p.shape);
+        radius = std::max(radius, p.offset.translation().norm() + r);
+      }
+      link_shapes_[static_cast<std::size_t>(k)] = {first, static_cast<int>(shapes_.size())};
+      link_radius_[static_cast<std::size_t>(k)] = radius;
+    }
+    // Reach: a point of link k is at most (sum of the DH offsets from joint j up to k's
+    // joint) + k's radius from j's axis, whatever the posture.
+    reach_.assign(static_cast<std::size_t>(joint_count) * link_count, 0.0);
+    for (int k = 1; k < link_count; ++k) {
+      for (int j = 0; j < joint_count; ++j) {
+        if (!moves(j, k)) continue;
+        if (joint(j).kind == JointKind::prismatic) {
+          reach_[static_cast<std::size_t>(j) * link_count + k] = 1.0;
+          continue;
+        }
+        double r = link_radius(k);
+        for (int m = j; m <= link(k).joint; ++m) {
+          const JointSpec& s = joint(m);
+          double d = std::abs(s.d);
+          if (s.kind == JointKind::prismatic) d = std::max(std::abs(s.d + s.lower), std::abs(s.d + s.upper));
+          r += std::hypot(s.a, d);
+        }
+        reach_[static_cast<std::size_t>(j) * link_count + k] = r;
+      }
+    }
+    for (int k = 1; k < link_count; ++k) {
+      if (link(k).collides_with_palm) pairs_.emplace_back(0, k);
+      for (int m = k + 1; m < link_count; ++m) {
+        if (link(k).chain != link(m).chain) pairs_.emplace_back(k, m);
+      }
+    }
+  }
+
+  std::vector<LinkSpec> links_;
+  Pose approach_frame_;
+  Dofs lower_, upper_, velocity_;
+  EigengraspBasis basis_;
+  Dofs origin_;
+  std::array<Pose, chain_count> chain_base_;
+  std::array<std::pair<int, int>, chain_count> chain_joints_;
+  std::array<Pose, joint_count> fixed_;
+  std::array<int, joint_count> joint_link_;
+  std::array<int, chain_count> chain_tip_;
+  std::vector<PlacedShape> shapes_;
+  std::vector<int> shape_link_;
+  std::array<std::pair<int, int>, link_count> link_shapes_;
+  std::array<double, link_count> link_radius_;
+  std::vector<double> reach_;
+  std::vector<std::pair<int, int>> pairs_;
+};
+
+}  // namespace graspdb
