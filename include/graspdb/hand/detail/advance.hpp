@@ -1,0 +1,167 @@
+#pragma once
+/// \file
+/// The engine of the hand's motions: kinetic conservative advancement. A motion moves the
+/// links along a parameter s in [0, s_end] (metres of approach, or radians of closing) with a
+/// known bound on how fast each link's points move per unit s. Each link (and each link pair
+/// tested for self-collision) keeps the gap it had when last measured; it cannot touch
+/// anything before its points have moved that far, so the motion jumps straight to the first
+/// moment some gap may have been used up, re-measures that one gap, and repeats. A link far
+/// from everything is measured once; the one about to touch is measured a few times as it
+/// closes in. The result is the first s at which some gap is at most the tolerance, with
+/// every gap still positive: contact to within the tolerance, never interpenetration (for
+/// motions whose speed bounds hold, as those of hand.hpp's `reach` do).
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <optional>
+
+#include "graspdb/collision/distance.hpp"
+#include "graspdb/collision/shape_pair.hpp"
+#include "graspdb/geometry/object.hpp"
+#include "graspdb/hand/hand.hpp"
+#include "graspdb/hand/scratch.hpp"
+
+namespace graspdb::detail {
+
+/// Where an advancement stopped.
+struct AdvanceResult {
+  static constexpr int none = -2;
+  static constexpr int object = -1;
+  /// The parameter reached.
+  double s = 0.0;
+  /// The link that touched, or `none` when the motion reached s_end free.
+  int link = none;
+  /// What it touched: `object` or another link.
+  int other = object;
+  bool contact() const noexcept { return link != none; }
+};
+
+/// The gap (m) between link k at its pose in `scratch.world_links` and the object, or `cap`
+/// when larger.
+template <HandModel H>
+double link_object_gap(const Hand<H>& hand, int k, const Object& object,
+                       const HandScratch<H>& scratch, double cap) noexcept {
+  double gap = cap;
+  const auto [first, last] = hand.link_shapes(k);
+  for (int s = first; s < last; ++s) {
+    const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
+    const Pose pose = scratch.world_links[static_cast<std::size_t>(k)] * placed.offset;
+    const auto found = shape_distance(object.tree(), placed.shape, pose, gap);
+    if (found && found->distance < gap) gap = found->distance;
+  }
+  return gap;
+}
+
+/// The gap (m) between links k and m at their poses in `scratch.world_links`, or `cap` when
+/// larger (bounding balls first).
+template <HandModel H>
+double link_pair_gap(const Hand<H>& hand, int k, int m, const HandScratch<H>& scratch,
+                     double cap) noexcept {
+  const Pose& pk = scratch.world_links[static_cast<std::size_t>(k)];
+  const Pose& pm = scratch.world_links[static_cast<std::size_t>(m)];
+  const double apart = (pk.translation() - pm.translation()).norm() - hand.link_radius(k) -
+                       hand.link_radius(m);
+  if (apart >= cap) return cap;
+  double gap = cap;
+  const auto [fk, lk] = hand.link_shapes(k);
+  const auto [fm, lm] = hand.link_shapes(m);
+  for (int a = fk; a < lk; ++a) {
+    const PlacedShape& sa = hand.shapes()[static_cast<std::size_t>(a)];
+    for (int b = fm; b < lm; ++b) {
+      const PlacedShape& sb = hand.shapes()[static_cast<std::size_t>(b)];
+      gap = std::min(gap, shape_gap(sa.shape, pk * sa.offset, sb.shape, pm * sb.offset, gap));
+    }
+  }
+  return gap;
+}
+
+/// Advances `place(s)` (which must set `scratch.world_links` for parameter s) from 0 toward
+/// `s_end`, link k's points moving at most `speed[k]` per unit s (0: k does not move). Stops
+/// at the first s where a moving link comes within `tolerance` of the object or, with
+/// `self`, a tested link pair (at least one moving) comes within `tolerance`; a gap already
+/// within tolerance at s = 0 stops it at once. Leaves `scratch.world_links` at the result.
+template <HandModel H, class Place>
+AdvanceResult advance_to_contact(const Hand<H>& hand, const Object& object,
+                                 HandScratch<H>& scratch, Place&& place,
+                                 const std::array<double, Hand<H>::link_count>& speed,
+                                 double s_end, double tolerance, bool self) {
+  constexpr int links = Hand<H>::link_count;
+  const auto pairs = hand.collision_pairs();
+  scratch.pair_gap.resize(pairs.size());
+  scratch.pair_gap_at.resize(pairs.size());
+  const auto pair_speed = [&](std::size_t p) {
+    return speed[static_cast<std::size_t>(pairs[p].first)] +
+           speed[static_cast<std::size_t>(pairs[p].second)];
+  };
+  const auto pair_tested = [&](std::size_t p) { return self && pair_speed(p) > 0.0; };
+  place(0.0);
+  // Measures gap i (links first, then pairs) at s; true when it is within tolerance.
+  const auto measure = [&](int i, double s) {
+    if (i < links) {
+      const double sp = speed[static_cast<std::size_t>(i)];
+      const double g = link_object_gap(hand, i, object, scratch, sp * (s_end - s) + tolerance);
+      scratch.gap[static_cast<std::size_t>(i)] = g;
+      scratch.gap_at[static_cast<std::size_t>(i)] = s;
+      return g <= tolerance;
+    }
+    const auto p = static_cast<std::size_t>(i - links);
+    const double g = link_pair_gap(hand, pairs[p].first, pairs[p].second, scratch,
+                                   pair_speed(p) * (s_end - s) + tolerance);
+    scratch.pair_gap[p] = g;
+    scratch.pair_gap_at[p] = s;
+    return g <= tolerance;
+  };
+  const auto touched = [&](int i, double s) {
+    if (i < links) return AdvanceResult{s, i, AdvanceResult::object};
+    const auto& pair = pairs[static_cast<std::size_t>(i - links)];
+    const int mover = speed[static_cast<std::size_t>(pair.second)] > 0.0 ? pair.second : pair.first;
+    return AdvanceResult{s, mover, mover == pair.first ? pair.second : pair.first};
+  };
+  for (int k = 0; k < links; ++k) {
+    if (speed[static_cast<std::size_t>(k)] > 0.0 && measure(k, 0.0)) return touched(k, 0.0);
+  }
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (pair_tested(p) && measure(links + static_cast<int>(p), 0.0)) {
+      return touched(links + static_cast<int>(p), 0.0);
+    }
+  }
+  const double margin = 0.5 * tolerance;
+  double s = 0.0;
+  int which = AdvanceResult::none;
+  // Every iteration moves some point by at least margin, so this bounds motions of up to
+  // 10^5 margins per link: a safety net, reported as a contact rather than a pass.
+  constexpr int max_iterations = 100000;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    double next = s_end;
+    which = AdvanceResult::none;
+    for (int k = 0; k < links; ++k) {
+      const double sp = speed[static_cast<std::size_t>(k)];
+      if (!(sp > 0.0)) continue;
+      const double t = scratch.gap_at[static_cast<std::size_t>(k)] +
+                       (scratch.gap[static_cast<std::size_t>(k)] - margin) / sp;
+      if (t < next) {
+        next = t;
+        which = k;
+      }
+    }
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (!pair_tested(p)) continue;
+      const double t = scratch.pair_gap_at[p] + (scratch.pair_gap[p] - margin) / pair_speed(p);
+      if (t < next) {
+        next = t;
+        which = links + static_cast<int>(p);
+      }
+    }
+    s = std::max(s, next);
+    if (which == AdvanceResult::none) {
+      place(s_end);
+      return {s_end, AdvanceResult::none, AdvanceResult::object};
+    }
+    place(s);
+    if (measure(which, s)) return touched(which, s);
+  }
+  return touched(which, s);
+}
+
+}  // namespace graspdb::detail
