@@ -1,0 +1,172 @@
+// Specification of the Princeton Shape Benchmark's .cla class files: the PSB's own example
+// parses to its hierarchy, write-read round trips are exact, any whitespace separates tokens,
+// and every malformed file is refused with its name, the line and the reason.
+
+#include "graspdb/database/cla.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace graspdb {
+namespace {
+
+// The example of the PSB's classification_format.html.
+constexpr const char* psb_example =
+    "PSB 1\n5 17\n\naircraft 0 4\n1119\n1121\n1123\n1125\n\nanimal 0 0\n\n"
+    "quadruped animal 0\n\ndog quadruped 7\n86\n87\n88\n89\n90\n91\n92\n\n"
+    "horse quadruped 6\n103\n104\n105\n106\n107\n108\n";
+
+Error parse_error(const std::string& text) {
+  try {
+    parse_cla(text, "bad.cla");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return Error("", "", "");
+}
+
+TEST(Cla, ParsesThePsbExampleIntoItsHierarchy) {
+  const Classification c = parse_cla(psb_example, "example.cla");
+  EXPECT_EQ(c.version, 1);
+  ASSERT_EQ(c.classes.size(), 5u);
+  EXPECT_EQ(c.model_count(), 17u);
+  EXPECT_EQ(c.classes[0].name, "aircraft");
+  EXPECT_EQ(c.classes[0].parent, "0");
+  EXPECT_EQ(c.classes[0].models, (std::vector<std::string>{"1119", "1121", "1123", "1125"}));
+  EXPECT_EQ(c.classes[3].name, "dog");
+  EXPECT_EQ(c.classes[3].parent, "quadruped");
+  EXPECT_EQ(c.classes[3].models.size(), 7u);
+  EXPECT_EQ(class_path(c, "dog"), "animal/quadruped/dog");
+  EXPECT_EQ(class_path(c, "aircraft"), "aircraft");
+  const auto paths = model_class_paths(c);
+  EXPECT_EQ(paths.size(), 17u);
+  EXPECT_EQ(paths.at("105"), "animal/quadruped/horse");
+  EXPECT_THROW(class_path(c, "cat"), Error);
+}
+
+TEST(Cla, FormatIsThePsbLayoutAndRoundTripsExactly) {
+  const Classification c = parse_cla(psb_example, "example.cla");
+  const std::string text = format_cla(c);
+  EXPECT_EQ(text, std::string(psb_example) + "\n");  // each class followed by a blank line
+  EXPECT_EQ(parse_cla(text, "again.cla"), c);
+  EXPECT_EQ(format_cla(parse_cla(text, "again.cla")), text);
+}
+
+TEST(Cla, AnyWhitespaceSeparatesTokens) {
+  const Classification c = parse_cla(psb_example, "example.cla");
+  const std::string packed =
+      "PSB 1 5 17 aircraft 0 4 1119 1121 1123 1125 animal 0 0\tquadruped animal 0\r\n"
+      "dog quadruped 7 86 87 88 89 90 91 92   horse quadruped 6\r\n103\r\n104 105 106 107 108";
+  EXPECT_EQ(parse_cla(packed, "packed.cla"), c);
+}
+
+TEST(Cla, WriteThenReadGivesTheSameClassification) {
+  const std::vector<std::pair<std::string, std::string>> models{
+      {"0", "household/mug"}, {"1", "tool/hammer"}, {"2", "household/mug"}, {"3", "household/bowl"},
+      {"bunny", "animal/quadruped"}};
+  const Classification c = classification_from_paths(models);
+  const auto path = std::filesystem::temp_directory_path() / "graspdb_test_cla_round_trip.cla";
+  write_cla(c, path);
+  const Classification back = read_cla(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(back, c);
+  ASSERT_EQ(c.classes.size(), 7u);  // household, mug, tool, hammer, bowl, animal, quadruped
+  EXPECT_EQ(c.find("mug")->models, (std::vector<std::string>{"0", "2"}));
+  EXPECT_EQ(c.find("bowl")->parent, "household");
+  EXPECT_EQ(model_class_paths(c).at("bunny"), "animal/quadruped");
+}
+
+TEST(Cla, ClassificationFromPathsRefusesAmbiguousNames) {
+  using Entries = std::vector<std::pair<std::string, std::string>>;
+  // PSB class names are unique in a file, so "mug" cannot sit under two parents.
+  EXPECT_THROW(classification_from_paths(Entries{{"1", "household/mug"}, {"2", "toy/mug"}}), Error);
+  EXPECT_THROW(classification_from_paths(Entries{{"1", "household/mug"}, {"1", "household/bowl"}}),
+               Error);
+  EXPECT_THROW(classification_from_paths(Entries{{"1", "household//mug"}}), Error);
+  EXPECT_THROW(classification_from_paths(Entries{{"1", ""}}), Error);
+  EXPECT_THROW(classification_from_paths(Entries{{"1", "has space/mug"}}), Error);
+  EXPECT_THROW(classification_from_paths(Entries{{"with space", "household/mug"}}), Error);
+}
+
+TEST(Cla, MalformedFilesNameTheFileTheLineAndTheReason) {
+  struct Case {
+    std::string text;
+    std::string location;
+    std::string reason;
+  };
+  const std::vector<Case> cases{
+      {"", "line 1", "unexpected end of file: expected the header 'PSB 1'"},
+      {"PBS 1\n0 0\n", "line 1", "expected the header 'PSB 1', got 'PBS'"},
+      {"PSB 2\n0 0\n", "line 1", "unsupported .cla version 2"},
+      {"PSB 1\nfive 0\n", "line 2", "expected the number of classes (a non-negative integer), got 'five'"},
+      {"PSB 1\n1 -1\n\nmug 0 0\n", "line 2", "expected the number of models (a non-negative integer), got '-1'"},
+      {"PSB 1\n1 1\n\nmug household 1\n7\n", "line 4", "parent 'household' of class 'mug' is not defined before it"},
+      {"PSB 1\n2 0\n\nmug 0 0\n\nmug 0 0\n", "line 6", "class 'mug' is defined twice"},
+      {"PSB 1\n2 2\n\nmug 0 1\n7\n\nbowl 0 1\n7\n", "line 8", "model '7' is already in class 'mug'"},
+      {"PSB 1\n1 3\n\nmug 0 3\n1\n2\n", "line 4", "class 'mug' announces 3 models, the file is too short"},
+      {"PSB 1\n1 9\n\nmug 0 1\n1\n", "line 2", "9 models announced, the file is too short for them"},
+      {"PSB 1\n1 2\n\nmug 0 1\n1\n2\n", "line 6", "unexpected '2' after the last of the 1 classes"},
+      {"PSB 1\n1 2\n\nmug 0 1\n1\n", "line 2", "the header announces 2 models, the classes list 1"},
+      {"PSB 1\n2 1\n\nmug 0 1\n1\n", "line 2", "2 classes announced, the file is too short for them"},
+      {"PSB 1\n1 1\n\nmug 0 x\n1\n", "line 4", "expected the class's number of models (a non-negative integer), got 'x'"},
+      {"PSB 1\n1 0\n\n0 0 0\n", "line 4", "a class cannot be named 0"},
+      {"PSB 1\n99999999999999999999 0\n", "line 2", "expected the number of classes"},
+      {"PSB 1\n1 0\n\nmug 0 1000000000000\n", "line 4", "announces 1000000000000 models, the file is too short"},
+  };
+  for (const Case& c : cases) {
+    const Error e = parse_error(c.text);
+    EXPECT_EQ(e.input(), "bad.cla");
+    EXPECT_EQ(e.location(), c.location) << c.text;
+    EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(Cla, ReadingAMissingFileNamesIt) {
+  try {
+    read_cla("/nonexistent/graspdb/classes.cla");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.input(), "/nonexistent/graspdb/classes.cla");
+  }
+}
+
+TEST(Cla, FormatRefusesWhatTheFormatCannotHold) {
+  Classification c;
+  c.classes.push_back({"mug", "household", {"1"}});
+  EXPECT_THROW(format_cla(c), Error);  // parent not defined
+  c.classes = {{"my mug", "0", {"1"}}};
+  EXPECT_THROW(format_cla(c), Error);  // whitespace in a name
+  c.classes = {{"mug", "0", {""}}};
+  EXPECT_THROW(format_cla(c), Error);  // empty id
+  c.classes = {{"mug", "0", {"1", "1"}}};
+  EXPECT_THROW(format_cla(c), Error);  // model twice
+  c.version = 2;
+  c.classes.clear();
+  EXPECT_THROW(format_cla(c), Error);
+}
+
+TEST(Cla, BundledRealMeshesAreLabelledAndEveryLabelledFileExists) {
+  const std::filesystem::path data = GRASPDB_EXAMPLES_DATA_DIR;
+  const Classification c = read_cla(data / "real.cla");
+  const auto paths = model_class_paths(c);
+  EXPECT_EQ(paths.size(), 14u);  // every bundled mesh but sphere.stl, sphere.off in STL form
+  for (const auto& [model, path] : paths) {
+    EXPECT_TRUE(std::filesystem::exists(data / (model + ".off"))) << model;
+  }
+  EXPECT_EQ(paths.at("bunny"), "animal/quadruped");
+  EXPECT_EQ(paths.at("pinion_small"), "mechanical_part");
+  EXPECT_EQ(paths.at("cube"), "primitive/box");
+  EXPECT_EQ(format_cla(c), [&] {
+    std::ifstream in(data / "real.cla", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+}
+
+}  // namespace
+}  // namespace graspdb
