@@ -168,24 +168,25 @@ FreeResult<H> open_until_free(const Hand<H>& hand, const HandState<H>& state,
   result.state = state;
   result.free = true;
   for (int c = 0; c < Hand<H>::chain_count; ++c) {
+    const HandState<H> base = result.state;
     const auto [first, last] = hand.chain_joints(c);
     Dofs opening = Dofs::Zero();  // signed open range of each DOF driving this chain
     for (int j = first; j < last; ++j) {
       const int d = hand.joint(j).dof;
       const double v = hand.velocity()[d];
-      if (v > 0.0) opening[d] = hand.lower()[d] - state.dofs[d];
-      if (v < 0.0) opening[d] = hand.upper()[d] - state.dofs[d];
+      if (v > 0.0) opening[d] = hand.lower()[d] - base.dofs[d];
+      if (v < 0.0) opening[d] = hand.upper()[d] - base.dofs[d];
     }
     if (opening.isZero(0.0)) continue;
     const auto at = [&](double t) {
-      HandState<H> s = result.state;
-      s.dofs = state.dofs + t * opening;
-      for (int j = first; j < last; ++j) {
+      HandState<H> s = base;
+      s.dofs = base.dofs + t * opening;
+      for (int j = 0; j < Hand<H>::joint_count; ++j) {
         const JointSpec& spec = hand.joint(j);
         if (opening[spec.dof] == 0.0) continue;
         const double follow = spec.ratio * s.dofs[spec.dof];
         const bool shrinking = spec.ratio * opening[spec.dof] < 0.0;
-        s.joints[j] = shrinking ? std::min(state.joints[j], follow) : std::max(state.joints[j], follow);
+        s.joints[j] = shrinking ? std::min(base.joints[j], follow) : std::max(base.joints[j], follow);
       }
       return s;
     };
