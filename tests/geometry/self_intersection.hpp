@@ -17,27 +17,34 @@ inline double orient(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   return (b - a).cross(c - a).dot(d - a);
 }
 
-inline int sign(double x) { return (x > 0.0) - (x < 0.0); }
+// The sign of an orientation value, zero within `tolerance` (rounding noise of nearly
+// coplanar points: the cube of the pair's longest edge times 1e-10).
+inline int sign(double x, double tolerance) { return (x > tolerance) - (x < -tolerance); }
 
 // Segment pq against triangle abc: true when pq crosses the triangle's plane strictly between
 // its ends at a point strictly inside the triangle.
 inline bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
-                                  const Vec3& c) {
-  const int sp = sign(orient(a, b, c, p));
-  const int sq = sign(orient(a, b, c, q));
+                                  const Vec3& c, double tolerance) {
+  const int sp = sign(orient(a, b, c, p), tolerance);
+  const int sq = sign(orient(a, b, c, q), tolerance);
   if (sp * sq >= 0) return false;  // same side, or an end in the plane
-  const int s1 = sign(orient(p, q, a, b));
-  const int s2 = sign(orient(p, q, b, c));
-  const int s3 = sign(orient(p, q, c, a));
+  const int s1 = sign(orient(p, q, a, b), tolerance);
+  const int s2 = sign(orient(p, q, b, c), tolerance);
+  const int s3 = sign(orient(p, q, c, a), tolerance);
   return s1 != 0 && s1 == s2 && s2 == s3;
 }
 
 inline bool triangles_intersect(const TriMesh& mesh, std::size_t s, std::size_t t) {
   const auto u = mesh.corners(s);
   const auto v = mesh.corners(t);
+  double longest = 0.0;
   for (int k = 0; k < 3; ++k) {
-    if (segment_hits_triangle(u[k], u[(k + 1) % 3], v[0], v[1], v[2])) return true;
-    if (segment_hits_triangle(v[k], v[(k + 1) % 3], u[0], u[1], u[2])) return true;
+    longest = std::max({longest, (u[k] - u[(k + 1) % 3]).norm(), (v[k] - v[(k + 1) % 3]).norm()});
+  }
+  const double tolerance = 1e-10 * longest * longest * longest;
+  for (int k = 0; k < 3; ++k) {
+    if (segment_hits_triangle(u[k], u[(k + 1) % 3], v[0], v[1], v[2], tolerance)) return true;
+    if (segment_hits_triangle(v[k], v[(k + 1) % 3], u[0], u[1], u[2], tolerance)) return true;
   }
   return false;
 }

@@ -1,0 +1,104 @@
+#pragma once
+/// \file
+/// Graspable size and the database's scales (Goldfeder et al., ICRA 2009, section III-A).
+/// The paper rescales models outside the range of a human-sized hand "as toys", records the
+/// factor, and clones every model at 0.75, 1.0, 1.25 and 1.5 of that size, with each clone's
+/// approximate radius (mean + 2 standard deviations of the surface's distance to the centre
+/// of mass, `MassProperties::approximate_radius`), by which the database planner picks
+/// neighbours of a similar size.
+///
+/// graspdb's graspable range is an approximate radius of 3 to 8 cm at scale 1.0: the Barrett
+/// hand (palm about 9 cm wide, fingers about 12 cm long when straight) and a human hand close
+/// around such an object, a sphere of 6 to 16 cm diameter or a 10 to 30 cm long handle. A
+/// model already inside the range keeps its size (factor 1); one outside is scaled to the
+/// nearer end of it, so the set keeps its natural spread of sizes.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "graspdb/core/error.hpp"
+#include "graspdb/geometry/mass_properties.hpp"
+#include "graspdb/geometry/transform.hpp"
+#include "graspdb/geometry/trimesh.hpp"
+
+namespace graspdb {
+
+/// The approximate radii (m) a model may have at scale 1.0.
+struct GraspableRange {
+  double min_radius = 0.03;
+  double max_radius = 0.08;
+};
+
+/// The paper's four scales of every model, relative to its graspable size.
+inline constexpr std::array<double, 4> database_scales{0.75, 1.0, 1.25, 1.5};
+
+/// The factor that brings a model of approximate radius `radius` (m) into `range`: 1 inside
+/// it, min_radius / radius below, max_radius / radius above. Throws `Error` unless the radius
+/// is positive and finite and 0 < min_radius <= max_radius.
+inline double graspable_rescale_factor(double radius, const GraspableRange& range = {}) {
+  if (!(std::isfinite(range.min_radius) && std::isfinite(range.max_radius) &&
+        range.min_radius > 0.0 && range.min_radius <= range.max_radius)) {
+    throw Error("graspable range", "", "needs 0 < min_radius <= max_radius");
+  }
+  if (!(std::isfinite(radius) && radius > 0.0)) {
+    throw Error("approximate radius", "", "must be positive and finite, got " + std::to_string(radius));
+  }
+  return std::clamp(radius, range.min_radius, range.max_radius) / radius;
+}
+
+/// A mesh brought to graspable size.
+struct GraspableMesh {
+  /// The mesh scaled by `factor` about its centre of mass (m).
+  TriMesh mesh;
+  /// The rescale factor applied (1 when the mesh was already graspable).
+  double factor = 1.0;
+  /// The approximate radius after rescaling, m, measured on `mesh`.
+  double approximate_radius = 0.0;
+};
+
+/// `mesh` scaled about its centre of mass into `range` (see `graspable_rescale_factor`).
+/// Works for open meshes too (their centre is the surface centroid). Throws as
+/// `mass_properties` and `graspable_rescale_factor`.
+inline GraspableMesh graspable_rescale(const TriMesh& mesh, const GraspableRange& range = {}) {
+  const MassProperties before = mass_properties(mesh);
+  const double factor = graspable_rescale_factor(before.approximate_radius, range);
+  GraspableMesh result;
+  result.factor = factor;
+  result.mesh = factor == 1.0 ? mesh : scaled_about(mesh, factor, before.center_of_mass);
+  result.approximate_radius = mass_properties(result.mesh).approximate_radius;
+  return result;
+}
+
+/// One scaled clone of a model.
+struct ScaledModel {
+  /// The scale relative to the graspable size (0.75, 1.0, 1.25, 1.5).
+  double scale = 1.0;
+  /// The model scaled by `scale` about its centre of mass (m).
+  TriMesh mesh;
+  /// Its approximate radius, m: `scale` times that of the graspable mesh.
+  double approximate_radius = 0.0;
+};
+
+/// The clones of the graspable-size `mesh` at `scales` (the paper's four by default), each
+/// scaled about the centre of mass with its approximate radius measured on the clone. Throws
+/// as `mass_properties`, and `Error` for a scale that is not positive and finite.
+inline std::vector<ScaledModel> scaled_models(const TriMesh& mesh,
+                                              std::span<const double> scales = database_scales) {
+  const Vec3 centre = mass_properties(mesh).center_of_mass;
+  std::vector<ScaledModel> clones;
+  clones.reserve(scales.size());
+  for (double scale : scales) {
+    ScaledModel clone;
+    clone.scale = scale;
+    clone.mesh = scaled_about(mesh, scale, centre);
+    clone.approximate_radius = mass_properties(clone.mesh).approximate_radius;
+    clones.push_back(std::move(clone));
+  }
+  return clones;
+}
+
+}  // namespace graspdb
