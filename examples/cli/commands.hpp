@@ -12,5 +12,6 @@ using Words = std::vector<std::string>;
 int run_demo(const Words& words);
 int run_massprops(const Words& words);
 int run_quality(const Words& words);
+int run_generate(const Words& words);
 
 }  // namespace graspdb::cli

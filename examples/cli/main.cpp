@@ -26,6 +26,7 @@ constexpr Subcommand subcommands[] = {
      "quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R] "
      "[--json]",
      graspdb::cli::run_quality},
+    {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
 };
 
 void print_usage(std::FILE* stream) {

@@ -65,3 +65,24 @@ graspdb_cli_test(quality_bad_radius 2 ARGS quality ${contacts}/cube_faces.csv --
 graspdb_cli_test(quality_bad_center 2 ARGS quality ${contacts}/cube_faces.csv --center 1,2
   STDERR "--center takes 3")
 graspdb_cli_test(quality_no_file 2 ARGS quality STDERR "missing CONTACTS.csv")
+
+# graspdb generate: one model per category for --count 17 (the categories take turns), files
+# named as the PSB's, and every model a watertight single piece (read back by massprops).
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+graspdb_cli_test(generate_json 0 ARGS generate --out ${generated} --count 17 --seed 4 --json
+  STDOUT "\"seed\":4,\"count\":17,.*\"classes\":{\"blob/superquadric\":1,.*\"household/mug\":1,.*\"models\":\\[{\"id\":0,\"file\":\"m0.off\",\"category\":\"box\",\"class\":\"primitive/box\",\"rescale\":")
+set_tests_properties(cli.generate_json PROPERTIES FIXTURES_SETUP cli_generated)
+graspdb_cli_test(generate_mug_is_watertight 0 ARGS massprops ${generated}/m8.off --json
+  STDOUT "\"watertight\":true,.*\"components\":1,\"boundary_edges\":0")
+set_tests_properties(cli.generate_mug_is_watertight PROPERTIES FIXTURES_REQUIRED cli_generated)
+graspdb_cli_test(generate_table 0 ARGS generate --out ${CMAKE_CURRENT_BINARY_DIR}/generated_table
+  --count 20 STDOUT "wrote 20 models \\(seed 1\\).*primitive/box +2\n.*tool/hammer +1\n.*generated.cla")
+graspdb_cli_test(generate_bad_count 2 ARGS generate --out ${generated}_bad --count 0
+  STDERR "--count must be an integer in \\[1, 1000000\\], got '0'")
+graspdb_cli_test(generate_bad_seed 2 ARGS generate --out ${generated}_bad --seed -3
+  STDERR "--seed must be an integer")
+graspdb_cli_test(generate_no_out 2 ARGS generate --count 3 STDERR "missing --out DIR")
+graspdb_cli_test(generate_out_is_a_file 1 ARGS generate --out ${data}/cube.off --count 1
+  STDERR "cube.off")
+graspdb_cli_test(generate_extra_argument 2 ARGS generate extra --out ${generated}_bad
+  STDERR "unexpected argument extra")
