@@ -49,6 +49,13 @@
 #include "graspdb/quality/status.hpp"
 #include "graspdb/quality/volume.hpp"
 #include "graspdb/quality/wrench_space.hpp"
+// shape
+#include "graspdb/shape/geometric_moments.hpp"
+#include "graspdb/shape/shape_index.hpp"
+#include "graspdb/shape/voxel_grid.hpp"
+#include "graspdb/shape/voxelizer.hpp"
+#include "graspdb/shape/zernike.hpp"
+#include "graspdb/shape/zernike_basis.hpp"
 // database
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
