@@ -36,8 +36,8 @@
 /// and width are the bounding box's 62.8 and 102.4 mm (y up to 47.8 mm, z from -54.3 to
 /// 48.1 mm, spanning the index and pinky sides); x runs from 0.9 mm at the wrist to the
 /// knuckle line, 16 mm beyond the four MCP joints, which reaches the box's -161.7 mm at the
-/// middle and ring fingers. The real palm is cupped: GraspIt!'s palm contacts lie up to 7 mm
-/// inside the flat face near its centre, so palm contacts there form a little early, never
+/// middle and ring fingers. The real palm is cupped: GraspIt!'s palm contacts lie up to 8 mm
+/// inside the flat face toward the fingers, so palm contacts there form a little early, never
 /// late. The fingers close onto this face: fully flexed, the fingertips press into it.
 ///
 /// Contacts: the distal phalanges are skin (soft-finger contacts, mu 1.0), every other link,
@@ -127,7 +127,8 @@ constexpr DofSpec human_dof(std::string_view name, double lower, double upper, d
 
 /// A finger chain's base `T(p) Rx(-90 deg)`, p in mm.
 constexpr ChainSpec human_finger_base(double x, double y, double z) {
-  return {{x * human_mm, y * human_mm, z * human_mm}, {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0}};
+  return {{x * human_mm, y * human_mm, z * human_mm},
+          {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0}};
 }
 
 /// The palm prism (see the file comment).
@@ -335,9 +336,11 @@ struct Human {
 struct HumanCgdb : Human {
   static constexpr std::string_view name = "human-cgdb";
 
+  /// EG1 and EG2 of `human_eigen_cgdb.xml`.
   static Eigen::Matrix<double, dof, eigengrasp_dim> eigengrasp_basis() {
     return human_cgdb_eigengrasps();
   }
+  /// The origin of `human_eigen_cgdb.xml`.
   static Eigen::Matrix<double, dof, 1> eigengrasp_origin() { return human_cgdb_origin(); }
 };
 
