@@ -147,11 +147,16 @@ TEST(BarrettAutograsp, MatchesGraspItsFixedStepClosure) {
       // for links 5 cm or more from their joint axis.
       EXPECT_LT((fast.state.dofs - stepped.state.dofs).cwiseAbs().maxCoeff(), 3e-3) << object.name();
       EXPECT_LT((fast.state.joints - stepped.state.joints).cwiseAbs().maxCoeff(), 3e-3) << object.name();
-      // The same links touch the object.
+      // The same links touch the object, up to links that stopped right at the threshold
+      // in one closure: those are within half a millimetre in the other.
       std::array<bool, Hand<Rubber3>::link_count> fast_links{}, stepped_links{};
       for (const Contact& c : fast_contacts) fast_links[static_cast<std::size_t>(c.link)] = true;
       for (const Contact& c : stepped.contacts) stepped_links[static_cast<std::size_t>(c.link)] = true;
-      EXPECT_EQ(fast_links, stepped_links) << object.name();
+      place_links(hand, stepped.state, scratch);
+      for (int k = 0; k < Hand<Rubber3>::link_count; ++k) {
+        if (fast_links[static_cast<std::size_t>(k)] == stepped_links[static_cast<std::size_t>(k)]) continue;
+        EXPECT_LT(detail::link_object_gap(hand, k, object, scratch, 1e-3), 5e-4) << object.name() << " link " << k;
+      }
       // And far fewer events than GraspIt!'s steps.
       EXPECT_LT(fast.events, stepped.events) << object.name();
     }
@@ -189,7 +194,8 @@ TEST(BarrettMotion, ApproachStopsWhereTheLowestPointMeetsAFlatTable) {
     }
     const auto approached = approach_until_contact(hand, start, table, 0.5, scratch);
     ASSERT_TRUE(approached.contact);
-    EXPECT_GE(approached.distance, lowest - 5e-5 - 1e-9);
+    // Contact is declared at a gap bound of 5e-5 m, a true gap of at most 5e-5 / 0.7 m.
+    EXPECT_GE(approached.distance, lowest - 5e-5 / detail::gap_bound_factor - 1e-9);
     EXPECT_LE(approached.distance, lowest - 2.5e-5 + 1e-9);
     EXPECT_FALSE(in_collision(hand, approached.state, table, scratch));
   }

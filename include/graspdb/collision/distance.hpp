@@ -21,10 +21,14 @@ namespace detail {
 
 /// The nearest triangle with a gap of at most `max_distance`; returns as soon as a gap of
 /// at most `good_enough` is found.
+/// With `relative` < 1, nodes and triangles that cannot bring the gap below `relative` times
+/// the best so far are skipped: the result's gap g is then only known to satisfy
+/// relative * g <= true gap <= g, which is all conservative advancement needs, and much
+/// cheaper when a large shape lies along a finely tessellated surface.
 template <ConvexShape S>
 std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape,
                                             const Pose& pose, double max_distance,
-                                            double good_enough) noexcept {
+                                            double good_enough, double relative = 1.0) noexcept {
   if (tree.empty()) return std::nullopt;
   const Aabb box = world_bounds(shape, pose);
   const LocalFrame frame(pose);
@@ -46,14 +50,14 @@ std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape
   stack.push({0, bound(nodes[0].box)});
   while (!stack.empty()) {
     const Pending p = stack.pop();
-    if (p.bound > std::max(best, 0.0)) continue;
+    if (p.bound > relative * std::max(best, 0.0)) continue;
     const AabbTree::Node& node = nodes[p.node];
     if (!node.is_leaf()) {
       const double near = bound(nodes[node.index].box);
       const double far = bound(nodes[node.index + 1].box);
       const Pending first{node.index, near}, second{node.index + 1, far};
       // Push the farther child first so the nearer one is explored first.
-      const double reach = std::max(best, 0.0);
+      const double reach = relative * std::max(best, 0.0);
       if (near <= far) {
         if (far <= reach) stack.push(second);
         if (near <= reach) stack.push(first);
@@ -65,11 +69,12 @@ std::optional<MeshContact> nearest_triangle(const AabbTree& tree, const S& shape
     }
     for (std::uint32_t i = node.index; i < node.index + node.count; ++i) {
       const AabbTree::LeafTriangle& t = triangles[i];
-      const double reach = std::max(best, 0.0);
+      const double reach = relative * std::max(best, 0.0);
       if (triangle_box_squared_distance(t, box) > reach * reach) continue;
       TriangleGap gap;
-      if (!shape_triangle_gap(shape, triangle_to_local(frame, t), best, gap)) continue;
-      if (best_triangle != nullptr && !(gap.gap < best)) continue;
+      const double wanted = best > 0.0 ? relative * best : best;
+      if (!shape_triangle_gap(shape, triangle_to_local(frame, t), wanted, gap)) continue;
+      if (best_triangle != nullptr && !(gap.gap < wanted)) continue;
       best = gap.gap;
       best_gap = gap;
       best_triangle = &t;
@@ -92,6 +97,29 @@ std::optional<MeshContact> shape_distance(
     double max_distance = std::numeric_limits<double>::infinity()) noexcept {
   return detail::nearest_triangle(tree, shape, pose, max_distance,
                                   -std::numeric_limits<double>::infinity());
+}
+
+/// A lower bound on the gap between `shape` at `pose` and the mesh, at least `relative`
+/// (in (0, 1]) times the true gap when that is at most `max_distance`, else at least
+/// `relative * max_distance`; negative only when they overlap. Cheaper than the exact
+/// distance by skipping whatever cannot lower the answer by more than the factor: the query
+/// conservative advancement needs.
+template <ConvexShape S>
+double shape_distance_lower_bound(const AabbTree& tree, const S& shape, const Pose& pose,
+                                  double max_distance, double relative) noexcept {
+  const auto found = detail::nearest_triangle(tree, shape, pose, max_distance,
+                                              -std::numeric_limits<double>::infinity(), relative);
+  const double gap = found ? found->distance : max_distance;
+  return gap > 0.0 ? relative * gap : gap;
+}
+
+/// `shape_distance_lower_bound` for whichever model `shape` holds.
+inline double shape_distance_lower_bound(const AabbTree& tree, const AnyShape& shape,
+                                         const Pose& pose, double max_distance,
+                                         double relative) noexcept {
+  return std::visit(
+      [&](const auto& s) { return shape_distance_lower_bound(tree, s, pose, max_distance, relative); },
+      shape);
 }
 
 /// `shape_distance` for whichever model `shape` holds.

@@ -266,18 +266,31 @@ class Hand {
       link_shapes_[static_cast<std::size_t>(k)] = {first, static_cast<int>(shapes_.size())};
       link_radius_[static_cast<std::size_t>(k)] = radius;
     }
-    // Reach: a point of link k is at most (sum of the DH offsets from joint j up to k's
-    // joint) + k's radius from j's axis, whatever the posture.
+    // Reach: the points of link k are rigid in the frame before its own joint kj, up to the
+    // turn about that joint's axis, so their distance from kj's axis origin is a constant
+    // (bounded per shape); from an earlier joint j's origin add the DH offsets in between.
     reach_.assign(static_cast<std::size_t>(joint_count) * link_count, 0.0);
     for (int k = 1; k < link_count; ++k) {
+      const int kj = link(k).joint;
+      double own = 0.0;
+      const auto [first, last] = link_shapes_[static_cast<std::size_t>(k)];
+      for (int sh = first; sh < last; ++sh) {
+        const PlacedShape& p = shapes_[static_cast<std::size_t>(sh)];
+        const double r = std::visit([](const auto& shape) { return shape.bounding_radius(); }, p.shape);
+        own = std::max(own, (fixed_[static_cast<std::size_t>(kj)] * p.offset.translation()).norm() + r);
+      }
+      if (joint(kj).kind == JointKind::prismatic) {
+        own = link_radius(k) + std::max(std::abs(joint(kj).lower), std::abs(joint(kj).upper)) +
+              std::hypot(joint(kj).a, joint(kj).d);
+      }
       for (int j = 0; j < joint_count; ++j) {
         if (!moves(j, k)) continue;
         if (joint(j).kind == JointKind::prismatic) {
           reach_[static_cast<std::size_t>(j) * link_count + k] = 1.0;
           continue;
         }
-        double r = link_radius(k);
-        for (int m = j; m <= link(k).joint; ++m) {
+        double r = own;
+        for (int m = j; m < kj; ++m) {
           const JointSpec& s = joint(m);
           double d = std::abs(s.d);
           if (s.kind == JointKind::prismatic) d = std::max(std::abs(s.d + s.lower), std::abs(s.d + s.upper));

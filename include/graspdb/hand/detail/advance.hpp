@@ -37,8 +37,14 @@ struct AdvanceResult {
   bool contact() const noexcept { return link != none; }
 };
 
-/// The gap (m) between link k at its pose in `scratch.world_links` and the object, or `cap`
-/// when larger.
+/// How much of the true gap the object gaps are guaranteed to be: a lower bound within this
+/// factor is far cheaper than the exact distance when a long link lies along a finely
+/// tessellated surface. A contact found at a bound of at most the tolerance t is then a true
+/// gap of at most t / factor (7e-5 m for the default 5e-5), inside the contact threshold.
+inline constexpr double gap_bound_factor = 0.7;
+
+/// A lower bound (m) on the gap between link k at its pose in `scratch.world_links` and the
+/// object: at least `gap_bound_factor` times the true gap, or of `cap` when that is larger.
 template <HandModel H>
 double link_object_gap(const Hand<H>& hand, int k, const Object& object,
                        const HandScratch<H>& scratch, double cap) noexcept {
@@ -47,8 +53,8 @@ double link_object_gap(const Hand<H>& hand, int k, const Object& object,
   for (int s = first; s < last; ++s) {
     const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
     const Pose pose = scratch.world_links[static_cast<std::size_t>(k)] * placed.offset;
-    const auto found = shape_distance(object.tree(), placed.shape, pose, gap);
-    if (found && found->distance < gap) gap = found->distance;
+    gap = std::min(gap, shape_distance_lower_bound(object.tree(), placed.shape, pose, cap,
+                                                   gap_bound_factor));
   }
   return gap;
 }
