@@ -13,5 +13,6 @@ int run_demo(const Words& words);
 int run_massprops(const Words& words);
 int run_quality(const Words& words);
 int run_generate(const Words& words);
+int run_descriptor(const Words& words);
 
 }  // namespace graspdb::cli

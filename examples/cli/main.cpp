@@ -27,6 +27,8 @@ constexpr Subcommand subcommands[] = {
      "[--json]",
      graspdb::cli::run_quality},
     {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
+    {"descriptor", "descriptor MESH [--resolution N] [--order N] [--json]",
+     graspdb::cli::run_descriptor},
 };
 
 void print_usage(std::FILE* stream) {

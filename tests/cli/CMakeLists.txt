@@ -86,3 +86,26 @@ graspdb_cli_test(generate_out_is_a_file 1 ARGS generate --out ${data}/cube.off -
   STDERR "cube.off")
 graspdb_cli_test(generate_extra_argument 2 ARGS generate extra --out ${generated}_bad
   STDERR "unexpected argument extra")
+
+# graspdb descriptor: the order-20 Zernike descriptor (121 numbers) of a mesh's 64^3 voxel
+# model. The cube of edge 2 has RMS radius 1, so it maps to the cube of edge 1 in the unit
+# ball: F_00 = 3 / (4 pi) = 0.2387 times its voxel volume; F_11 vanishes by the centring.
+string(REPEAT "[-0-9.e]+," 118 descriptor_middle)  # F_00, F_11, 118 more, the last
+graspdb_cli_test(descriptor_cube_json 0 ARGS descriptor ${data}/cube.off --json
+  STDOUT "\"order\":20,\"grid\":64,\"voxels\":[0-9]+,\"voxels_outside_ball\":0,\"fill\":\"single_axis\",\"open_rays\":0,\"watertight\":true,.*\"descriptor\":\\[0\\.238[0-9]*,[0-9.]+e-1[0-9],${descriptor_middle}[-0-9.e]+\\]}")
+graspdb_cli_test(descriptor_open_mesh 0 ARGS descriptor ${data}/mushroom.off --json
+  STDOUT "\"fill\":\"majority_vote\",\"open_rays\":[1-9][0-9]*,\"watertight\":false")
+graspdb_cli_test(descriptor_order_and_grid 0
+  ARGS descriptor ${data}/cube.off --order 8 --resolution 32 --json
+  STDOUT "\"order\":8,\"grid\":32,.*\"descriptor\":\\[([-0-9.e]+,)+[-0-9.e]+\\]}")
+graspdb_cli_test(descriptor_table 0 ARGS descriptor ${data}/cube.off
+  STDOUT "order 20, 121 values.*   20  20  ")
+graspdb_cli_test(descriptor_missing_file 1 ARGS descriptor ${data}/no-such-mesh.off
+  STDERR "no-such-mesh.off")
+graspdb_cli_test(descriptor_bad_resolution 2 ARGS descriptor ${data}/cube.off --resolution 1
+  STDERR "--resolution must be an integer in \\[2, 512\\]")
+graspdb_cli_test(descriptor_bad_order 2 ARGS descriptor ${data}/cube.off --order 2.5
+  STDERR "--order must be an integer in \\[0, 30\\]")
+graspdb_cli_test(descriptor_unknown_flag 2 ARGS descriptor ${data}/cube.off --grid 32
+  STDERR "unknown option --grid")
+graspdb_cli_test(descriptor_no_mesh 2 ARGS descriptor STDERR "missing MESH")
