@@ -136,8 +136,8 @@ TEST(ShapeIndex, LookupsReturnWhatWasAdded) {
   EXPECT_FALSE(index.contains(5));
   ASSERT_EQ(index.ids().size(), 2u);
   EXPECT_EQ(index.ids()[0], 17);
-  const auto stored = index.descriptor(4);
-  EXPECT_TRUE(std::equal(stored.begin(), stored.end(), b.data()));
+  EXPECT_EQ(index.descriptor(4), b);
+  EXPECT_EQ(index.descriptor(17), a);
   const auto nearest = index.k_nearest(a, 1);
   ASSERT_EQ(nearest.size(), 1u);
   EXPECT_EQ(nearest[0], (ShapeMatch{17, 0.0}));

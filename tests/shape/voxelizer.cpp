@@ -103,9 +103,39 @@ TEST(Voxelizer, GridIsTheCubeOfTheBoundingSphere) {
   EXPECT_EQ(grid.resolution, 16);
   EXPECT_EQ(grid.occupancy.size(), 16u * 16u * 16u);
   EXPECT_NEAR(grid.spacing, 2.0 * radius / 16, 1e-8);
-  EXPECT_NEAR((grid.origin + Vec3::Constant(radius)).norm(), 0.0, 1e-8);
+  EXPECT_TRUE(grid.orientation.isApprox(generic_grid_orientation(), 1e-15));
+  // The cube's centre is the box's, and its corner voxel's centre half a voxel diagonal in.
+  EXPECT_NEAR((grid.origin + grid.orientation * Vec3::Constant(radius)).norm(), 0.0, 1e-8);
   EXPECT_NEAR((grid.center(0, 0, 0) - grid.origin).norm(), std::sqrt(3.0) * grid.spacing / 2,
               1e-12);
+  EXPECT_NEAR((grid.center(15, 15, 15) + grid.center(0, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+TEST(Voxelizer, TheGenericOrientationAvoidsAliasingOfAxisAlignedFaces) {
+  // The cube of edge 2 spans 36.95 voxels of a 64^3 grid: along the coordinate planes only
+  // 36^3 voxel centres fall inside (7.5 % short); tilted, the faces average out.
+  const TriMesh cube = make_box(Vec3(2.0, 2.0, 2.0));
+  VoxelizerOptions aligned;
+  aligned.orientation = Mat3::Identity();
+  EXPECT_EQ(voxelize(cube, aligned).occupied, 36u * 36u * 36u);
+  EXPECT_NEAR(voxelize(cube).volume(), 8.0, 8.0 * 1e-3);
+  // Every axis and every plane of the grid stays away from the lattice directions.
+  const Mat3 r = generic_grid_orientation();
+  EXPECT_TRUE((r.transpose() * r).isApprox(Mat3::Identity(), 1e-15));
+  EXPECT_NEAR(r.determinant(), 1.0, 1e-15);
+  for (int a = -1; a <= 1; ++a) {
+    for (int b = -1; b <= 1; ++b) {
+      for (int c = -1; c <= 1; ++c) {
+        if (a == 0 && b == 0 && c == 0) continue;
+        const Vec3 direction = Vec3(a, b, c).normalized();
+        for (int axis = 0; axis < 3; ++axis) {
+          const double cosine = std::abs(direction.dot(r.col(axis)));
+          EXPECT_LT(cosine, std::cos(5.4 * pi / 180));  // off the axis
+          EXPECT_GT(cosine, std::sin(5.4 * pi / 180));  // off the plane
+        }
+      }
+    }
+  }
 }
 
 struct VolumeCase {
@@ -273,7 +303,9 @@ TEST(Voxelizer, AnOpenBowlIsClosedByTheRaysAcrossIt) {
     const Vec3 c = (sphere.vertices[t[0]] + sphere.vertices[t[1]] + sphere.vertices[t[2]]) / 3;
     if (c.z() < 0.0) bowl.triangles.push_back(t);
   }
-  const VoxelGrid grid = voxelize(bowl);
+  VoxelizerOptions options;
+  options.orientation = Mat3::Identity();  // the rim along a grid plane
+  const VoxelGrid grid = voxelize(bowl, options);
   EXPECT_EQ(grid.fill, VoxelFill::majority_vote);
   EXPECT_NEAR(grid.volume(), 2.0 / 3.0 * pi, 0.06 * 2.0 / 3.0 * pi);
 }
@@ -285,6 +317,7 @@ TEST(Voxelizer, AMeshThatEnclosesNothingGivesItsSurfaceVoxels) {
   square.triangles = {{0, 1, 2}, {0, 2, 3}};
   VoxelizerOptions options;
   options.resolution = 32;
+  options.orientation = Mat3::Identity();  // the square along a grid plane
   const VoxelGrid grid = voxelize(square, options);
   EXPECT_EQ(grid.fill, VoxelFill::surface);
   // The square spans 1 / (2 r) = 0.707 of the grid's width: about 22.6^2 voxels of one layer.
@@ -317,6 +350,11 @@ TEST(Voxelizer, BadInputIsAnError) {
     options.resolution = resolution;
     EXPECT_THROW(voxelize(make_box(Vec3(1, 1, 1)), options), Error) << resolution;
   }
+  options.resolution = 16;
+  options.orientation = 2.0 * Mat3::Identity();
+  EXPECT_THROW(voxelize(make_box(Vec3(1, 1, 1)), options), Error);
+  options.orientation = -Mat3::Identity();  // a reflection
+  EXPECT_THROW(voxelize(make_box(Vec3(1, 1, 1)), options), Error);
   VoxelizerScratch scratch;
   VoxelGrid grid;
   const TriMesh box = make_box(Vec3(1, 1, 1));

@@ -53,8 +53,7 @@ TEST(ZernikeDescriptor, Order20Has121Values) {
 
 TEST(ZernikeDescriptor, InvariantUnderRotation) {
   // Random orientations against each other: only the voxel sampling differs, 0.3 % of the
-  // descriptor on average at 64^3 and 1 % at worst in these draws. (A pose with flat faces
-  // along the grid planes aliases more, up to 2 %: all the voxels of a face flip together.)
+  // descriptor on average at 64^3 and 1 % at worst in these draws.
   Rng rng(2024);
   ZernikeScratch scratch;
   for (const TriMesh& shape : test_shapes()) {
@@ -68,6 +67,23 @@ TEST(ZernikeDescriptor, InvariantUnderRotation) {
       }
     }
   }
+}
+
+TEST(ZernikeDescriptor, AxisAlignedModelsAreSampledAsWellAsAnyPose) {
+  // A cylinder along z, as models are built: with grid planes along the coordinate planes
+  // its caps flip whole voxel layers (2 % off the average over random poses); the default
+  // grid is tilted and keeps it at 0.1 %.
+  Rng rng(31);
+  const TriMesh cylinder = make_cylinder(0.4, 1.5, 64);
+  ZernikeScratch scratch;
+  ZernikeDescriptor average = ZernikeDescriptor::Zero(121);
+  for (int t = 0; t < 8; ++t) {
+    average += zernike_descriptor(transformed(cylinder, random_pose(rng)), {}, scratch) / 8.0;
+  }
+  EXPECT_LT(relative_difference(zernike_descriptor(cylinder, {}, scratch), average), 0.005);
+  ZernikeOptions aligned;
+  aligned.voxelizer.orientation = Mat3::Identity();
+  EXPECT_GT(relative_difference(zernike_descriptor(cylinder, aligned, scratch), average), 0.01);
 }
 
 TEST(ZernikeDescriptor, RotationErrorShrinksWithTheGrid) {

@@ -5,7 +5,8 @@
 ///
 /// Normalisation (Novotni and Klein's, the reference implementation's): the frame is centred
 /// at the centroid c of the occupied voxel centres and scaled by 1 / (2 rho), rho the RMS
-/// distance of the occupied voxel centres from c, so y = (x - c) / (2 rho). Twice the RMS
+/// distance of the occupied voxel centres from c, so y = (x - c) / (2 rho) along the grid's
+/// axes. Twice the RMS
 /// radius rather than the bounding sphere because it is an average over the whole solid: a
 /// stray fragment, a spike or a scan's outlier points barely move it, whereas they can set
 /// the bounding radius and shrink the real shape to a fraction of the ball. Both c and rho
@@ -36,7 +37,8 @@
 
 namespace graspdb {
 
-/// The similarity frame that maps a voxel model into the unit ball: y = (x - center) * scale.
+/// The similarity frame that maps a voxel model into the unit ball:
+/// y = axes^T (x - center) * scale, with the grid's axes.
 struct UnitBallFrame {
   /// Centroid of the occupied voxel centres (m, object frame).
   Vec3 center = Vec3::Zero();
@@ -44,6 +46,8 @@ struct UnitBallFrame {
   double rms_radius = 0.0;
   /// 1 / (2 rms_radius) (1/m).
   double scale = 0.0;
+  /// The frame's axes in the object frame: the voxel grid's `orientation`.
+  Mat3 axes = Mat3::Identity();
   /// `center` in voxel index units (voxel (i, j, k) has its centre at (i, j, k)).
   Vec3 center_index = Vec3::Zero();
   /// `scale` times the voxel spacing: the frame's length of one voxel edge.
@@ -52,7 +56,7 @@ struct UnitBallFrame {
   std::size_t voxels = 0;
 
   /// Point x (m, object frame) in the frame.
-  Vec3 apply(const Vec3& x) const noexcept { return (x - center) * scale; }
+  Vec3 apply(const Vec3& x) const noexcept { return axes.transpose() * (x - center) * scale; }
 
   /// Centre of voxel (i, j, k) in the frame, computed from indices: the exact value the
   /// moment sums use.
@@ -116,7 +120,9 @@ inline UnitBallFrame unit_ball_frame(const VoxelGrid& grid) {
   frame.center_index = 0.5 * (mean + Vec3::Constant(n - 1.0));
   const double rms_index = std::sqrt(variance);
   frame.index_scale = 0.5 / rms_index;
-  frame.center = grid.origin + grid.spacing * (frame.center_index + Vec3::Constant(0.5));
+  frame.axes = grid.orientation;
+  frame.center =
+      grid.origin + grid.orientation * (grid.spacing * (frame.center_index + Vec3::Constant(0.5)));
   frame.rms_radius = grid.spacing * rms_index;
   frame.scale = 0.5 / frame.rms_radius;
   return frame;

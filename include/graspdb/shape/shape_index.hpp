@@ -4,14 +4,15 @@
 /// the models most similar to a new one (Goldfeder et al., ICRA 2009, section IV: the k
 /// models with the smallest L2 distance between Zernike descriptors).
 ///
-/// Brute force over a flat row-major array: in 121 dimensions a k-d tree prunes almost
-/// nothing, and one pass over contiguous rows beats it (DESIGN.md section 8: about 0.1 ms a
-/// query over 7,256 models). A row is abandoned as soon as its partial sum (checked every 16
-/// coordinates) exceeds the current k-th best squared distance; since Zernike descriptors
-/// carry most of their weight in the low orders, which come first, most rows stop early.
-/// Abandoning never changes a result: every reported distance is the full sum in one fixed
-/// order. Ties are broken by id, so the answer is deterministic. Queries are const and safe
-/// from many threads; `add` is not.
+/// Brute force: in 121 dimensions a k-d tree prunes almost nothing, and a pass over
+/// contiguous memory beats it (DESIGN.md section 8). Descriptors are stored in column blocks
+/// of 16 coordinates (block b of every row, then block b + 1), and a row is abandoned as soon
+/// as its partial sum, checked after each block, exceeds the current k-th best squared
+/// distance. Zernike descriptors carry most of their weight in the low orders, which come
+/// first, so most rows stop after the first block and the query streams little more than
+/// 16 of the 121 values per model. Abandoning never changes a result: every reported distance
+/// is the full sum in one fixed order. Ties are broken by id, so the answer is deterministic.
+/// Queries are const and safe from many threads; `add` is not.
 
 #include <algorithm>
 #include <cmath>
@@ -70,13 +71,14 @@ class ShapeIndex {
   /// An empty index of descriptors of `dimension` values (121: order-20 Zernike).
   explicit ShapeIndex(std::size_t dimension = zernike_descriptor_size()) : dimension_(dimension) {
     if (dimension == 0) throw Error("ShapeIndex", "dimension", "must be positive");
+    blocks_.resize((dimension + block_width - 1) / block_width);
   }
 
   std::size_t dimension() const noexcept { return dimension_; }
   std::size_t size() const noexcept { return ids_.size(); }
   bool empty() const noexcept { return ids_.empty(); }
   void reserve(std::size_t models) {
-    values_.reserve(models * dimension_);
+    for (std::size_t b = 0; b < blocks_.size(); ++b) blocks_[b].reserve(models * width(b));
     ids_.reserve(models);
     rows_.reserve(models);
   }
@@ -94,7 +96,10 @@ class ShapeIndex {
     if (rows_.count(id)) throw Error("ShapeIndex::add", where, "is already in the index");
     rows_.emplace(id, ids_.size());
     ids_.push_back(id);
-    values_.insert(values_.end(), descriptor.data(), descriptor.data() + descriptor.size());
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const double* first = descriptor.data() + b * block_width;
+      blocks_[b].insert(blocks_[b].end(), first, first + width(b));
+    }
   }
 
   bool contains(std::int64_t id) const { return rows_.count(id) != 0; }
@@ -103,12 +108,17 @@ class ShapeIndex {
   std::span<const std::int64_t> ids() const noexcept { return ids_; }
 
   /// The descriptor stored under `id`. Throws `Error` when there is none.
-  std::span<const double> descriptor(std::int64_t id) const {
+  Eigen::VectorXd descriptor(std::int64_t id) const {
     const auto it = rows_.find(id);
     if (it == rows_.end()) {
       throw Error("ShapeIndex::descriptor", "id " + std::to_string(id), "is not in the index");
     }
-    return std::span<const double>(values_).subspan(it->second * dimension_, dimension_);
+    Eigen::VectorXd out(static_cast<Eigen::Index>(dimension_));
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const double* first = blocks_[b].data() + it->second * width(b);
+      std::copy(first, first + width(b), out.data() + b * block_width);
+    }
+    return out;
   }
 
   /// The `k` entries nearest to `query` (fewer if fewer remain), skipping ids for which
@@ -131,7 +141,7 @@ class ShapeIndex {
       if (exclude(id)) continue;
       const bool full = out.size() == k;
       const double bound = full ? out.front().distance : std::numeric_limits<double>::infinity();
-      const double d2 = squared_distance(values_.data() + row * dimension_, q, bound);
+      const double d2 = squared_distance(row, q, bound);
       if (full) {
         const ShapeMatch& top = out.front();
         if (d2 > top.distance || (d2 == top.distance && id > top.id)) continue;
@@ -166,32 +176,41 @@ class ShapeIndex {
     if (!query.allFinite()) throw Error("ShapeIndex::k_nearest", "query", "is not finite");
   }
 
-  /// Squared L2 distance of `row` from `q`, or some value above `bound` once the partial sum
-  /// passes it. Four accumulators in a fixed order: deterministic.
-  double squared_distance(const double* row, const double* q, double bound) const noexcept {
+  static constexpr std::size_t block_width = 16;
+
+  /// Coordinates in block b: 16, or what remains in the last block.
+  std::size_t width(std::size_t b) const noexcept {
+    return std::min(block_width, dimension_ - b * block_width);
+  }
+
+  /// Squared L2 distance of row `row` from `q`, or a partial sum above `bound` once one
+  /// passes it. A fixed order of operations (four accumulators per block): deterministic.
+  double squared_distance(std::size_t row, const double* q, double bound) const noexcept {
     double sum = 0.0;
-    std::size_t i = 0;
-    const std::size_t blocks = dimension_ / 16 * 16;
-    for (; i < blocks; i += 16) {
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const std::size_t w = width(b);
+      const double* x = blocks_[b].data() + row * w;
+      const double* y = q + b * block_width;
       double acc[4] = {0.0, 0.0, 0.0, 0.0};
-      for (std::size_t j = 0; j < 16; j += 4) {
+      std::size_t j = 0;
+      for (; j + 4 <= w; j += 4) {
         for (std::size_t lane = 0; lane < 4; ++lane) {
-          const double d = row[i + j + lane] - q[i + j + lane];
+          const double d = x[j + lane] - y[j + lane];
           acc[lane] += d * d;
         }
       }
+      for (; j < w; ++j) {
+        const double d = x[j] - y[j];
+        acc[0] += d * d;
+      }
       sum += (acc[0] + acc[1]) + (acc[2] + acc[3]);
       if (sum > bound) return sum;
-    }
-    for (; i < dimension_; ++i) {
-      const double d = row[i] - q[i];
-      sum += d * d;
     }
     return sum;
   }
 
   std::size_t dimension_;
-  std::vector<double> values_;
+  std::vector<std::vector<double>> blocks_;  // block b: width(b) values per row, row-major
   std::vector<std::int64_t> ids_;
   std::unordered_map<std::int64_t, std::size_t> rows_;
 };

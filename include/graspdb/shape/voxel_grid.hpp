@@ -14,7 +14,7 @@ namespace graspdb {
 
 /// How the voxeliser decided which voxels are inside (see `shape/voxelizer.hpp`).
 enum class VoxelFill {
-  /// Crossings of one family of rays (along z): exact for a closed mesh.
+  /// Crossings of one family of rays (along the grid's third axis): exact for a closed mesh.
   single_axis,
   /// Majority of the rays along x, y and z, a ray that does not close abstaining: the
   /// fallback for open or otherwise damaged meshes.
@@ -24,15 +24,18 @@ enum class VoxelFill {
   surface,
 };
 
-/// A cube of `resolution`^3 voxels of edge `spacing` (m) whose corner voxel (0, 0, 0) starts
-/// at `origin` (m, object frame). Voxel (i, j, k) spans `origin + spacing * [i, i+1] x [j, j+1]
-/// x [k, k+1]` and is inside the solid when `occupancy[index(i, j, k)]` is 1. Indices run
-/// k fastest, so a column of constant (i, j) along z is contiguous.
+/// A cube of `resolution`^3 voxels of edge `spacing` (m) with axes `orientation` (columns, in
+/// the object frame) and its corner at `origin` (m, object frame): voxel (i, j, k) spans
+/// `origin + orientation * (spacing * ([i, i+1] x [j, j+1] x [k, k+1]))` and is inside the
+/// solid when `occupancy[index(i, j, k)]` is 1. Indices run k fastest, so a column of
+/// constant (i, j) along the grid's third axis is contiguous.
 struct VoxelGrid {
   /// Voxels per axis, n.
   int resolution = 0;
-  /// Corner of the grid with the smallest coordinates (m, object frame).
+  /// Corner of voxel (0, 0, 0) (m, object frame).
   Vec3 origin = Vec3::Zero();
+  /// The grid's axes in the object frame (a rotation; columns are the i, j, k directions).
+  Mat3 orientation = Mat3::Identity();
   /// Voxel edge length (m).
   double spacing = 0.0;
   /// n^3 flags, 1 inside, 0 outside, at `index(i, j, k)`.
@@ -57,7 +60,7 @@ struct VoxelGrid {
 
   /// Centre of voxel (i, j, k) (m, object frame).
   Vec3 center(int i, int j, int k) const noexcept {
-    return origin + spacing * Vec3(i + 0.5, j + 0.5, k + 0.5);
+    return origin + orientation * (spacing * Vec3(i + 0.5, j + 0.5, k + 0.5));
   }
 
   /// Volume of the occupied voxels (m^3): the voxel model's estimate of the solid's volume.

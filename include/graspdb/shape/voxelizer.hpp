@@ -6,19 +6,27 @@
 ///
 /// The grid is the cube circumscribing the mesh's bounding sphere about its centre
 /// (`MassProperties::center`: the centre of mass, or the surface centroid of a mesh that
-/// bounds no solid) of radius `max_radius`: its size and place follow the mesh, so rotating,
-/// moving or scaling the mesh moves the grid with it and only the sampling changes.
+/// bounds no solid) of radius `max_radius`: its size and place follow the mesh, so moving or
+/// scaling the mesh moves the grid with it and only rounding changes. Its axes are turned by
+/// a fixed rotation (`generic_grid_orientation`, at least 5.4 degrees from every coordinate
+/// axis, face diagonal and body diagonal and from the planes normal to them) because models
+/// tend to be built along their coordinate axes: a face lying along a grid plane flips all
+/// its voxels at once (an axis-aligned cube of 37 voxels' width keeps 36^3 of them, 7.5 %
+/// too little volume), while a tilted face averages out. The descriptors are rotation
+/// invariant, so the tilt changes only the sampling; it takes a grid-aligned model's
+/// descriptor from up to 2 % off its rotation average to the 0.3 % of any pose.
 ///
-/// A voxel is inside when its centre is: rays through the voxel centres along an axis are
+/// A voxel is inside when its centre is: rays through the voxel centres along a grid axis are
 /// crossed with every triangle by an exact integer point-in-triangle test with a symbolic
 /// tie-break (`shape/detail/ray_crossings.hpp`), sorted, and the spans between crossings
 /// filled by the fill rule. Parity (the default) counts crossings; `nonzero` counts their
 /// orientation, so that overlapping closed parts of one model make their union instead of
 /// cancelling. For a closed mesh every ray's crossings pair up exactly, and one family of
-/// rays (along z) decides. For an open or damaged mesh (holes, cracks, a missing part as in
-/// a range scan) rays along x, y and z each vote inside or outside for every voxel they pass,
-/// a ray whose crossings do not pair up abstains, and the majority decides (a tie is
-/// outside): a hole spoils only the rays through it, so the model still gets a usable solid.
+/// rays (along the grid's third axis) decides. For an open or damaged mesh (holes, cracks, a
+/// missing part as in a range scan) rays along the three grid axes each vote inside or
+/// outside for every voxel they pass, a ray whose crossings do not pair up abstains, and the
+/// majority decides (a tie is outside): a hole spoils only the rays through it, so the model
+/// still gets a usable solid.
 /// Should nothing at all be inside (a mesh that encloses nothing), the voxels the surface
 /// crosses are used instead (`VoxelFill::surface`).
 
@@ -51,18 +59,35 @@ enum class FillRule {
 
 /// Which rays decide.
 enum class FillAxes {
-  /// Rays along z for a watertight mesh (per `analyze_topology`), the vote otherwise.
+  /// Rays along the grid's third axis for a watertight mesh (per `analyze_topology`), the
+  /// vote otherwise.
   automatic,
-  /// Rays along z only; a ray whose crossings do not pair up leaves its voxels outside.
+  /// Rays along the grid's third axis only; a ray whose crossings do not pair up leaves its
+  /// voxels outside.
   z_only,
-  /// The majority of the rays along x, y and z, always.
+  /// The majority of the rays along the grid's three axes, always.
   majority_vote,
 };
+
+/// The default grid axes (columns, in the object frame): the rotation by 0.475 rad about
+/// (3, 5, 7), whose axes and planes stay at least 5.4 degrees from the 13 lattice directions
+/// (1, 0, 0), (1, 1, 0), (1, 1, 1), ... and 1.4 degrees from those like (1, 2, 0). Literal
+/// entries, so that every platform samples alike.
+inline Mat3 generic_grid_orientation() noexcept {
+  Mat3 r;
+  r << 0.90129712530258371, -0.33138857407033246, 0.27900735634913017,  //
+      0.37140325300171744, 0.92263828739932236, -0.10391445657168059,   //
+      -0.22298680584519119, 0.19728204074491222, 0.95465003054443035;
+  return r;
+}
 
 /// Voxeliser settings.
 struct VoxelizerOptions {
   /// Voxels per axis, n, in [2, 512] (memory n^3 bytes; the default grid is 64^3).
   int resolution = 64;
+  /// The grid's axes in the object frame, a rotation (identity: grid planes along the
+  /// coordinate planes).
+  Mat3 orientation = generic_grid_orientation();
   FillRule rule = FillRule::parity;
   FillAxes axes = FillAxes::automatic;
 };
@@ -90,6 +115,11 @@ inline void check_voxelizer_options(const VoxelizerOptions& options) {
     throw Error("VoxelizerOptions", "resolution",
                 "must be in [2, " + std::to_string(max_voxel_resolution) + "], got " +
                     std::to_string(options.resolution));
+  }
+  const Mat3& r = options.orientation;
+  if (!r.allFinite() || !(r.transpose() * r).isApprox(Mat3::Identity(), 1e-9) ||
+      !(r.determinant() > 0.0)) {
+    throw Error("VoxelizerOptions", "orientation", "must be a rotation matrix");
   }
 }
 
@@ -213,8 +243,8 @@ inline std::size_t count_occupied(const VoxelGrid& grid) noexcept {
 }  // namespace detail
 
 /// Voxelises `mesh` into `grid` on the cube of half-width `radius` (m) about `center` (m,
-/// mesh frame), which must contain every vertex the triangles use (the bounding sphere's
-/// cube: `MassProperties::center` and `max_radius`). `watertight` selects the single-axis
+/// mesh frame) with the options' axes, which must contain every vertex the triangles use
+/// (the bounding sphere's cube: `MassProperties::center` and `max_radius`). `watertight` selects the single-axis
 /// fill under `FillAxes::automatic`. The mesh must be valid (`validate`); throws `Error` for
 /// a resolution outside [2, 512] or a radius that is not positive and finite.
 inline void voxelize(const TriMesh& mesh, const Vec3& center, double radius, bool watertight,
@@ -230,7 +260,8 @@ inline void voxelize(const TriMesh& mesh, const Vec3& center, double radius, boo
   const double half_width = radius * (1.0 + 1e-9);
   grid.resolution = n;
   grid.spacing = 2.0 * half_width / n;
-  grid.origin = center - Vec3::Constant(half_width);
+  grid.orientation = options.orientation;
+  grid.origin = center - grid.orientation * Vec3::Constant(half_width);
   const auto count = static_cast<std::size_t>(n) * static_cast<std::size_t>(n) *
                      static_cast<std::size_t>(n);
   grid.occupancy.assign(count, 0);
@@ -242,7 +273,7 @@ inline void voxelize(const TriMesh& mesh, const Vec3& center, double radius, boo
   buffers.grid_points.resize(mesh.vertices.size());
   buffers.lattice.resize(mesh.vertices.size());
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const Vec3 g = (mesh.vertices[v] - grid.origin) * inverse_spacing;
+    const Vec3 g = grid.orientation.transpose() * (mesh.vertices[v] - grid.origin) * inverse_spacing;
     buffers.grid_points[v] = g;
     for (int d = 0; d < 3; ++d) {
       // Vertices the triangles use lie inside the grid; clamping guards unused ones.

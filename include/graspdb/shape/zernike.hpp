@@ -12,8 +12,9 @@
 /// (`ZernikeBasis::invariant_index`). The descriptor is invariant to translation (the
 /// centroid) and scale (the RMS radius), exactly but for rounding since the grid moves and
 /// scales with the mesh, and to rotation (the norms) up to voxel sampling: 0.3 % of its norm
-/// on average, 1 % at worst, between random orientations at 64^3, and up to 2 % against a
-/// pose whose flat faces lie along the grid planes (tests/shape/zernike_invariance.cpp).
+/// on average, 1 % at worst, between random orientations at 64^3; the grid's generic tilt
+/// keeps models built along their coordinate axes as well sampled as any other pose
+/// (tests/shape/zernike_invariance.cpp).
 /// F_11 vanishes by the centring (when no voxel falls outside the ball). Values are
 /// dimensionless; F_00 = Omega_000 is the model's volume in the frame, 0.269 for a ball.
 ///
