@@ -40,7 +40,8 @@ int run_descriptor(const Words& words) {
   const std::string path = args.positional(0, "MESH");
   ZernikeOptions options;
   options.voxelizer.resolution = integer_option(args, "--resolution", 64, 2, 512);
-  options.order = integer_option(args, "--order", default_zernike_order, 0, ZernikeBasis::max_order);
+  options.order =
+      integer_option(args, "--order", default_zernike_order, 0, ZernikeBasis::max_order);
 
   const Object object = load_object(path);
   ZernikeScratch scratch;

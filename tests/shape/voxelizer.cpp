@@ -282,7 +282,9 @@ TEST(Voxelizer, AMeshWithHolesIsFilledByTheVote) {
   EXPECT_EQ(grid.fill, VoxelFill::majority_vote);
   EXPECT_GT(grid.open_rays, 0u);
   std::size_t differ = 0;
-  for (std::size_t v = 0; v < grid.occupancy.size(); ++v) differ += grid.occupancy[v] != intact.occupancy[v];
+  for (std::size_t v = 0; v < grid.occupancy.size(); ++v) {
+    differ += grid.occupancy[v] != intact.occupancy[v];
+  }
   EXPECT_LT(static_cast<double>(differ), 0.02 * static_cast<double>(intact.occupied));
   // The z rays alone would leave every ray through a hole empty.
   VoxelizerOptions z_only;

@@ -28,9 +28,9 @@ double jacobi(int k, double a, double b, double x) {
   if (k == 0) return p0;
   for (int j = 2; j <= k; ++j) {
     const double c = 2 * j + a + b;
-    const double p2 =
-        ((c - 1) * (c * (c - 2) * x + a * a - b * b) * p1 - 2 * (j + a - 1) * (j + b - 1) * c * p0) /
-        (2 * j * (j + a + b) * (c - 2));
+    const double p2 = ((c - 1) * (c * (c - 2) * x + a * a - b * b) * p1 -
+                       2 * (j + a - 1) * (j + b - 1) * c * p0) /
+                      (2 * j * (j + a + b) * (c - 2));
     p0 = p1;
     p1 = p2;
   }

@@ -134,7 +134,8 @@ TEST(ZernikeDescriptor, ASolidSphereHasNoInvariantWithPositiveL) {
   const auto [radial, angular] = radial_and_angular(zernike_descriptor(make_icosphere(1.0, 5)));
   EXPECT_GT(radial, 0.2);
   EXPECT_LT(angular, 5e-3 * radial);
-  const auto [cube_radial, cube_angular] = radial_and_angular(zernike_descriptor(make_box(Vec3(1, 1, 1))));
+  const auto [cube_radial, cube_angular] =
+      radial_and_angular(zernike_descriptor(make_box(Vec3(1, 1, 1))));
   EXPECT_GT(cube_angular, 20.0 * angular);
   EXPECT_GT(cube_angular, 0.05 * cube_radial);
 }
@@ -209,8 +210,10 @@ TEST(ZernikeDescriptor, ADamagedModelStaysCloseToTheIntactOne) {
   EXPECT_EQ(scratch.grid().fill, VoxelFill::majority_vote);
   EXPECT_LT(relative_difference(d, intact), 0.03);
   // Much closer to its own class than to a sphere or a box.
-  EXPECT_LT((d - intact).norm(), 0.2 * (zernike_descriptor(make_icosphere(1.0, 3)) - intact).norm());
-  EXPECT_LT((d - intact).norm(), 0.2 * (zernike_descriptor(make_box(Vec3(2, 2, 0.8))) - intact).norm());
+  const ZernikeDescriptor sphere = zernike_descriptor(make_icosphere(1.0, 3));
+  const ZernikeDescriptor box = zernike_descriptor(make_box(Vec3(2, 2, 0.8)));
+  EXPECT_LT((d - intact).norm(), 0.2 * (sphere - intact).norm());
+  EXPECT_LT((d - intact).norm(), 0.2 * (box - intact).norm());
 }
 
 TEST(ZernikeDescriptor, BadInputIsAnError) {

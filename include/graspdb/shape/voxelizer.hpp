@@ -244,9 +244,10 @@ inline std::size_t count_occupied(const VoxelGrid& grid) noexcept {
 
 /// Voxelises `mesh` into `grid` on the cube of half-width `radius` (m) about `center` (m,
 /// mesh frame) with the options' axes, which must contain every vertex the triangles use
-/// (the bounding sphere's cube: `MassProperties::center` and `max_radius`). `watertight` selects the single-axis
-/// fill under `FillAxes::automatic`. The mesh must be valid (`validate`); throws `Error` for
-/// a resolution outside [2, 512] or a radius that is not positive and finite.
+/// (the bounding sphere's cube: `MassProperties::center` and `max_radius`). `watertight`
+/// selects the single-axis fill under `FillAxes::automatic`. The mesh must be valid
+/// (`validate`); throws `Error` for a resolution outside [2, 512], an orientation that is not
+/// a rotation, or a radius that is not positive and finite.
 inline void voxelize(const TriMesh& mesh, const Vec3& center, double radius, bool watertight,
                      const VoxelizerOptions& options, VoxelizerScratch& scratch,
                      VoxelGrid& grid) {
@@ -273,7 +274,8 @@ inline void voxelize(const TriMesh& mesh, const Vec3& center, double radius, boo
   buffers.grid_points.resize(mesh.vertices.size());
   buffers.lattice.resize(mesh.vertices.size());
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const Vec3 g = grid.orientation.transpose() * (mesh.vertices[v] - grid.origin) * inverse_spacing;
+    const Vec3 g =
+        grid.orientation.transpose() * (mesh.vertices[v] - grid.origin) * inverse_spacing;
     buffers.grid_points[v] = g;
     for (int d = 0; d < 3; ++d) {
       // Vertices the triangles use lie inside the grid; clamping guards unused ones.

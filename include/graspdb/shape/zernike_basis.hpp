@@ -180,7 +180,8 @@ inline ZernikeBasis::ZernikeBasis(int order) : order_(order) {
                 const int r = m - a + 2 * p;
                 const int s = a + 2 * q;
                 const long double term = ca * multinomial;
-                const std::size_t cell = static_cast<std::size_t>(r) * side + static_cast<std::size_t>(s);
+                const std::size_t cell =
+                    static_cast<std::size_t>(r) * side + static_cast<std::size_t>(s);
                 value[cell] += term;
                 magnitude[cell] += std::abs(term);
               }
@@ -192,7 +193,8 @@ inline ZernikeBasis::ZernikeBasis(int order) : order_(order) {
           if (part == 1) block.imaginary = static_cast<std::uint32_t>(terms_.size());
           for (int r = 0; r <= d; ++r) {
             for (int s = part; r + s <= d; s += 2) {
-              const std::size_t cell = static_cast<std::size_t>(r) * side + static_cast<std::size_t>(s);
+              const std::size_t cell =
+                  static_cast<std::size_t>(r) * side + static_cast<std::size_t>(s);
               // A coefficient below a thousand long-double roundings of its contributions is
               // a cancellation to zero.
               if (!(std::abs(value[cell]) > 1e-16L * magnitude[cell])) continue;
@@ -200,7 +202,8 @@ inline ZernikeBasis::ZernikeBasis(int order) : order_(order) {
               const auto index =
                   (static_cast<std::size_t>(r) * side + static_cast<std::size_t>(s)) * side +
                   static_cast<std::size_t>(t);
-              terms_.push_back({static_cast<std::uint32_t>(index), static_cast<double>(value[cell])});
+              terms_.push_back(
+                  {static_cast<std::uint32_t>(index), static_cast<double>(value[cell])});
             }
           }
         }
@@ -264,7 +267,9 @@ inline void ZernikeBasis::invariants(std::span<const std::complex<double>> momen
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const std::size_t first = moment_offsets_[p];
     double sum = std::norm(moments[first]);
-    for (std::size_t m = first + 1; m < moment_offsets_[p + 1]; ++m) sum += 2.0 * std::norm(moments[m]);
+    for (std::size_t m = first + 1; m < moment_offsets_[p + 1]; ++m) {
+      sum += 2.0 * std::norm(moments[m]);
+    }
     out[p] = std::sqrt(sum);
   }
 }

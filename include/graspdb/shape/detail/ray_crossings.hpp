@@ -97,7 +97,8 @@ class RayCrossings {
 
   /// The crossings of ray `r`, ascending along the ray.
   std::span<const RayCrossing> ray(std::size_t r) const noexcept {
-    return std::span<const RayCrossing>(sorted_).subspan(offsets_[r], offsets_[r + 1] - offsets_[r]);
+    return std::span<const RayCrossing>(sorted_).subspan(offsets_[r],
+                                                         offsets_[r + 1] - offsets_[r]);
   }
 
   /// Every crossing, grouped by ray.

@@ -27,7 +27,7 @@ namespace graspdb::detail {
 /// Factorials 0! .. n! in long double (exact up to 25!, then correctly rounded products).
 inline std::vector<long double> factorials(int n) {
   std::vector<long double> f(static_cast<std::size_t>(n) + 1, 1.0L);
-  for (int i = 1; i <= n; ++i) f[static_cast<std::size_t>(i)] = f[static_cast<std::size_t>(i - 1)] * i;
+  for (std::size_t i = 1; i < f.size(); ++i) f[i] = f[i - 1] * static_cast<long double>(i);
   return f;
 }
 
