@@ -63,6 +63,7 @@
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/material.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/hand/registry.hpp"
 #include "graspdb/hand/scratch.hpp"
 #include "graspdb/hand/spec.hpp"
 // shape

@@ -138,6 +138,13 @@ struct Barrett {
 
   /// The palm centre facing +z (the identity).
   static Pose approach_frame() { return Pose::Identity(); }
+
+  /// The fingertip pads, GraspIt!'s fingertip virtual contacts: (1.0, 9.73, 0) mm in each
+  /// distal link's frame.
+  static std::array<Vec3, chain_count> fingertips() {
+    const Vec3 pad = detail::barrett_mm * Vec3(1.0, 9.73, 0.0);
+    return {pad, pad, pad};
+  }
 };
 
 static_assert(HandModel<Barrett<Metal>> && HandModel<Barrett<Rubber>>);

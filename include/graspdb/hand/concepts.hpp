@@ -12,7 +12,8 @@
 /// - `eigengrasp_basis()`: `Eigen::Matrix<double, dof, eigengrasp_dim>` with the eigengrasps
 ///   as unit columns, `eigengrasp_origin()`: `Eigen::Matrix<double, dof, 1>`;
 /// - `approach_frame()`: the approach frame in the palm frame, its z axis the direction in
-///   which the hand approaches an object.
+///   which the hand approaches an object;
+/// - optionally `fingertips()`: per chain, the fingertip point in its tip link's frame.
 ///
 /// `Hand<H>` (hand.hpp) checks the tables' consistency when it is built.
 

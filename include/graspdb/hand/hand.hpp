@@ -110,6 +110,15 @@ class Hand {
   std::span<const std::pair<int, int>> collision_pairs() const noexcept { return pairs_; }
   /// The link carried last by each chain (the fingertip).
   int chain_tip(int c) const noexcept { return chain_tip_[static_cast<std::size_t>(c)]; }
+  /// The fingertip point of chain c in its tip link's frame: the policy's `fingertips()`
+  /// when it has one, else the tip link's frame origin.
+  Vec3 fingertip(int c) const noexcept {
+    if constexpr (requires { H::fingertips(); }) {
+      return H::fingertips()[static_cast<std::size_t>(c)];
+    } else {
+      return Vec3::Zero();
+    }
+  }
 
   // --- eigengrasps and approach -----------------------------------------------------------
 

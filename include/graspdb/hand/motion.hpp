@@ -91,7 +91,7 @@ ApproachResult<H> approach_until_contact(const Hand<H>& hand, const HandState<H>
     return result;
   }
   const typename Hand<H>::LinkPoses start = scratch.world_links;
-  const Vec3 direction = state.pose.linear() * hand.approach_direction();
+  const Vec3 direction = state.pose.linear().col(2);
   std::array<double, Hand<H>::link_count> speed;
   speed.fill(1.0);
   const auto place = [&](double s) {
@@ -119,7 +119,7 @@ FreeResult<H> back_off_until_free(const Hand<H>& hand, const HandState<H>& state
                                   CollisionScope scope = {}, const HandMotionOptions& options = {}) {
   detail::check_hand_motion(options, distance, "back_off_until_free");
   scope.self = false;
-  const Vec3 back = -(state.pose.linear() * hand.approach_direction());
+  const Vec3 back = -state.pose.linear().col(2);
   const auto collides = [&](double d) {
     return in_collision(hand, detail::translated(state, d * back), object, scratch, scope);
   };

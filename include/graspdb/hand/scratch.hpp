@@ -24,6 +24,8 @@ struct HandScratch {
   std::array<double, Hand<H>::link_count> gap_at{};
   /// Per link pair tested for self-collision: the same.
   std::vector<double> pair_gap, pair_gap_at;
+  /// Per link and pair: within the tolerance at the start of a motion that opens it.
+  std::vector<char> separating;
   /// Contact search results of one shape, and the contacts of one grasp.
   std::vector<MeshContact> mesh_contacts;
   std::vector<MeshContact> link_contacts;

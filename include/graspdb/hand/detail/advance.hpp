@@ -44,7 +44,8 @@ struct AdvanceResult {
 inline constexpr double gap_bound_factor = 0.7;
 
 /// A lower bound (m) on the gap between link k at its pose in `scratch.world_links` and the
-/// object: at least `gap_bound_factor` times the true gap, or of `cap` when that is larger.
+/// object: at least `gap_bound_factor` times the true gap, or `cap` when the gap is at least
+/// `cap`.
 template <HandModel H>
 double link_object_gap(const Hand<H>& hand, int k, const Object& object,
                        const HandScratch<H>& scratch, double cap) noexcept {
@@ -53,8 +54,8 @@ double link_object_gap(const Hand<H>& hand, int k, const Object& object,
   for (int s = first; s < last; ++s) {
     const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
     const Pose pose = scratch.world_links[static_cast<std::size_t>(k)] * placed.offset;
-    gap = std::min(gap, shape_distance_lower_bound(object.tree(), placed.shape, pose, cap,
-                                                   gap_bound_factor));
+    gap = std::min(gap, shape_distance_lower_bound(object.tree(), placed.shape, pose,
+                                                   cap / gap_bound_factor, gap_bound_factor));
   }
   return gap;
 }
@@ -118,19 +119,37 @@ AdvanceResult advance_to_contact(const Hand<H>& hand, const Object& object,
     scratch.pair_gap_at[p] = s;
     return g <= tolerance;
   };
+  const auto gap_of = [&](int i) {
+    return i < links ? scratch.gap[static_cast<std::size_t>(i)]
+                     : scratch.pair_gap[static_cast<std::size_t>(i - links)];
+  };
+  const auto speed_of = [&](int i) {
+    return i < links ? speed[static_cast<std::size_t>(i)] : pair_speed(static_cast<std::size_t>(i - links));
+  };
   const auto touched = [&](int i, double s) {
     if (i < links) return AdvanceResult{s, i, AdvanceResult::object};
     const auto& pair = pairs[static_cast<std::size_t>(i - links)];
     const int mover = speed[static_cast<std::size_t>(pair.second)] > 0.0 ? pair.second : pair.first;
     return AdvanceResult{s, mover, mover == pair.first ? pair.second : pair.first};
   };
-  for (int k = 0; k < links; ++k) {
-    if (speed[static_cast<std::size_t>(k)] > 0.0 && measure(k, 0.0)) return touched(k, 0.0);
-  }
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (pair_tested(p) && measure(links + static_cast<int>(p), 0.0)) {
-      return touched(links + static_cast<int>(p), 0.0);
-    }
+  // A gap already within tolerance stops the motion at once unless the motion opens it
+  // (GraspIt!'s contactsPreventMotion): then it is marked as separating and may stay within
+  // tolerance as long as it keeps growing.
+  const int items = links + static_cast<int>(pairs.size());
+  scratch.separating.assign(static_cast<std::size_t>(items), 0);
+  const auto tested = [&](int i) {
+    return i < links ? speed[static_cast<std::size_t>(i)] > 0.0
+                     : pair_tested(static_cast<std::size_t>(i - links));
+  };
+  for (int i = 0; i < items; ++i) {
+    if (!tested(i) || !measure(i, 0.0)) continue;
+    const double before = gap_of(i);
+    const double probe = std::min(s_end, tolerance / speed_of(i));
+    place(probe);
+    measure(i, probe);
+    place(0.0);
+    if (!(gap_of(i) > before)) return touched(i, 0.0);
+    scratch.separating[static_cast<std::size_t>(i)] = 1;
   }
   const double margin = 0.5 * tolerance;
   double s = 0.0;
@@ -141,22 +160,16 @@ AdvanceResult advance_to_contact(const Hand<H>& hand, const Object& object,
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     double next = s_end;
     which = AdvanceResult::none;
-    for (int k = 0; k < links; ++k) {
-      const double sp = speed[static_cast<std::size_t>(k)];
-      if (!(sp > 0.0)) continue;
-      const double t = scratch.gap_at[static_cast<std::size_t>(k)] +
-                       (scratch.gap[static_cast<std::size_t>(k)] - margin) / sp;
+    for (int i = 0; i < items; ++i) {
+      if (!tested(i)) continue;
+      const double at = i < links ? scratch.gap_at[static_cast<std::size_t>(i)]
+                                  : scratch.pair_gap_at[static_cast<std::size_t>(i - links)];
+      double room = gap_of(i) - margin;
+      if (scratch.separating[static_cast<std::size_t>(i)]) room = std::max(room, margin);
+      const double t = at + room / speed_of(i);
       if (t < next) {
         next = t;
-        which = k;
-      }
-    }
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (!pair_tested(p)) continue;
-      const double t = scratch.pair_gap_at[p] + (scratch.pair_gap[p] - margin) / pair_speed(p);
-      if (t < next) {
-        next = t;
-        which = links + static_cast<int>(p);
+        which = i;
       }
     }
     s = std::max(s, next);
@@ -165,7 +178,14 @@ AdvanceResult advance_to_contact(const Hand<H>& hand, const Object& object,
       return {s_end, AdvanceResult::none, AdvanceResult::object};
     }
     place(s);
-    if (measure(which, s)) return touched(which, s);
+    const double before = gap_of(which);
+    const bool within = measure(which, s);
+    auto& separating = scratch.separating[static_cast<std::size_t>(which)];
+    if (separating && (!within || gap_of(which) > before)) {
+      separating = within;
+      continue;
+    }
+    if (within) return touched(which, s);
   }
   return touched(which, s);
 }
