@@ -58,8 +58,7 @@ int run_generate(const Words& words) {
   if (!out_text) throw UsageError("missing --out DIR");
   const std::filesystem::path out = *out_text;
   const auto count = unsigned_flag(args, "--count", 68, 1, 1000000);
-  const auto seed =
-      unsigned_flag(args, "--seed", 1, 0, std::numeric_limits<std::uint64_t>::max());
+  const auto seed = unsigned_flag(args, "--seed", 1, 0, std::numeric_limits<std::int64_t>::max());
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
