@@ -12,6 +12,8 @@ using Words = std::vector<std::string>;
 int run_demo(const Words& words);
 int run_massprops(const Words& words);
 int run_quality(const Words& words);
+int run_hand(const Words& words);
+int run_grasp(const Words& words);
 int run_generate(const Words& words);
 int run_descriptor(const Words& words);
 

@@ -26,6 +26,11 @@ constexpr Subcommand subcommands[] = {
      "quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R] "
      "[--json]",
      graspdb::cli::run_quality},
+    {"hand", "hand H [--eigen a1,a2] [--json]", graspdb::cli::run_hand},
+    {"grasp",
+     "grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D] [--scale S] "
+     "[--json]",
+     graspdb::cli::run_grasp},
     {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
     {"descriptor", "descriptor MESH [--resolution N] [--order N] [--json]",
      graspdb::cli::run_descriptor},

@@ -109,3 +109,20 @@ graspdb_cli_test(descriptor_bad_order 2 ARGS descriptor ${data}/cube.off --order
 graspdb_cli_test(descriptor_unknown_flag 2 ARGS descriptor ${data}/cube.off --grid 32
   STDERR "unknown option --grid")
 graspdb_cli_test(descriptor_no_mesh 2 ARGS descriptor STDERR "missing MESH")
+
+# graspdb hand: the Barrett at the eigengrasp origin (spread 1.13, fingers 0.79 rad); the
+# thumb's fingertip lies in the plane x = 0.
+graspdb_cli_test(hand_barrett_json 0 ARGS hand barrett-rubber --json
+  STDOUT "\"hand\":\"barrett-rubber\",\"dof\":4,\"eigen\":\\[0,0\\],\"dofs\":\\[1.13,0.79,0.79,0.79\\].*\"fingertips\":\\[.*\\[0,-0.07")
+graspdb_cli_test(hand_human_table 0 ARGS hand human --eigen 0.5,-0.2 STDOUT "human: 20 DOFs, 16 links")
+graspdb_cli_test(hand_unknown 1 ARGS hand shadow STDERR "unknown hand; known hands: barrett-metal, barrett-rubber, human")
+graspdb_cli_test(hand_bad_eigen 2 ARGS hand human --eigen 1,2,3 STDERR "--eigen takes 2")
+# graspdb grasp: the rubber Barrett from above a 4 cm ball closes to form closure.
+graspdb_cli_test(grasp_ball_json 0 ARGS grasp ${data}/sphere.off --scale 0.08 --hand barrett-rubber
+  --pose 0,0,0.2,0,1,0,0 --eigen 0,-2 --json
+  STDOUT "\"pregrasp\":{\"position\":.*\"grasp\":{.*\"contacts\":\\[{\"point\":.*\"link\":\"f3_distal\".*\"form_closure\":true.*\"collision_free\":true")
+graspdb_cli_test(grasp_inside 1 ARGS grasp ${data}/sphere.off --hand human --pose 0,0,0,1,0,0,0
+  STDERR "interpenetrates")
+graspdb_cli_test(grasp_missing_pose 2 ARGS grasp ${data}/sphere.off --hand human STDERR "missing --pose")
+graspdb_cli_test(grasp_missing_file 1 ARGS grasp ${data}/absent.off --hand human --pose 0,0,1,1,0,0,0
+  STDERR "absent.off")

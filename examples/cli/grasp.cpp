@@ -1,0 +1,90 @@
+// graspdb grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D]
+// [--scale S] [--json]: scale the mesh by S about its centre of mass (default 1), place hand H's
+// approach frame at the pose (object frame, metres, w x y z quaternion) with
+// the posture of the eigengrasp amplitudes, approach up to D metres (default 0.5) until
+// contact, autograsp, and print the final DOFs, the contacts, epsilon, volume and closure.
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "hand_report.hpp"
+#include "json.hpp"
+#include "graspdb/core/error.hpp"
+#include "graspdb/geometry/object.hpp"
+#include "graspdb/geometry/transform.hpp"
+#include "graspdb/hand/autograsp.hpp"
+#include "graspdb/hand/collision.hpp"
+#include "graspdb/hand/eigengrasp.hpp"
+#include "graspdb/hand/grasp_quality.hpp"
+#include "graspdb/hand/motion.hpp"
+#include "graspdb/hand/registry.hpp"
+
+namespace graspdb::cli {
+
+int run_grasp(const Words& words) {
+  const Arguments args(words, {"--hand", "--pose", "--eigen", "--approach", "--scale"}, {});
+  args.expect_positionals(1);
+  const std::string path = args.positional(0, "MESH");
+  const auto hand_name = args.value("--hand");
+  if (!hand_name) throw UsageError("missing --hand H");
+  const Pose pose = parse_pose(args, "--pose");
+  const double approach = args.number("--approach", 0.5);
+  if (!(approach >= 0.0)) throw UsageError("--approach must be non-negative");
+  const double scale = args.number("--scale", 1.0);
+  if (!(scale > 0.0)) throw UsageError("--scale must be positive");
+  Object object = load_object(path);
+  if (scale != 1.0) object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
+  return with_hand(*hand_name, [&](const auto& hand) {
+    using H = typename std::decay_t<decltype(hand)>::Policy;
+    const auto a = parse_eigen<H>(args);
+    HandScratch<H> scratch;
+    const auto start = HandState<H>::at(hand, pose, eigengrasp_to_dofs(hand, a));
+    const auto approached = approach_until_contact(hand, start, object, approach, scratch);
+    if (approached.started_in_collision) {
+      throw Error(path, "--pose", "the hand interpenetrates the object at the given pose");
+    }
+    const auto closed = autograsp(hand, approached.state, object, scratch);
+    const std::vector<Contact> contacts(closed.contacts.begin(), closed.contacts.end());
+    const GraspQuality q = hand_grasp_quality(hand, object, contacts, scratch, VolumePolicy::always);
+    const bool clear = !in_collision(hand, closed.state, object, scratch);
+    if (args.json()) {
+      JsonWriter json;
+      json.begin_object();
+      json.field("hand", hand.name()).field("mesh", object.name());
+      json.key("pregrasp").begin_object();
+      write_pose(json, approached.state.pose);
+      json.field("joints", approached.state.dofs).field("eigen", a);
+      json.end_object();
+      json.key("grasp").begin_object();
+      write_pose(json, closed.state.pose);
+      json.field("joints", closed.state.dofs);
+      json.end_object();
+      write_contacts(json, hand, contacts);
+      json.field("epsilon", q.epsilon).field("volume", q.volume);
+      json.field("form_closure", q.form_closure).field("status", status_name(q.status));
+      json.field("approach_distance", approached.distance).field("approach_contact", approached.contact);
+      json.field("collision_free", clear);
+      json.end_object();
+      std::printf("%s\n", json.str().c_str());
+      return 0;
+    }
+    std::printf("%s with %.*s: approached %.4f m (%s)\n", object.name().c_str(),
+                static_cast<int>(hand.name().size()), hand.name().data(), approached.distance,
+                approached.contact ? "contact" : "no contact");
+    print_vector("dofs", closed.state.dofs);
+    std::printf("  %zu contacts\n", contacts.size());
+    for (const Contact& c : contacts) {
+      std::printf("    %-14.*s point %9.5f %9.5f %9.5f  normal %7.4f %7.4f %7.4f  mu %.2f\n",
+                  static_cast<int>(hand.link(c.link).name.size()), hand.link(c.link).name.data(),
+                  c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.mu);
+    }
+    std::printf("  epsilon       %.6g\n  volume        %.6g\n  form closure  %s\n", q.epsilon,
+                q.volume, q.form_closure ? "yes" : "no");
+    return 0;
+  });
+}
+
+}  // namespace graspdb::cli
