@@ -43,6 +43,7 @@
 #include "graspdb/contact/wrenches.hpp"
 #include "graspdb/quality/closure.hpp"
 #include "graspdb/quality/epsilon.hpp"
+#include "graspdb/quality/force_epsilon.hpp"
 #include "graspdb/quality/grasp_quality.hpp"
 #include "graspdb/quality/metric.hpp"
 #include "graspdb/quality/scratch.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// One 6-D convex hull through Qhull's reentrant C library (libqhull_r, Debian libqhull-dev),
+/// One convex hull (6-D wrench spaces, 3-D force spaces) through Qhull's reentrant C library (libqhull_r, Debian libqhull-dev),
 /// owned by an RAII object: one `qhT` context per hull, so hulls may be built from many
 /// threads at once without the global lock GraspIt! needs for the non-reentrant library.
 ///
@@ -31,33 +31,12 @@ class QhullHull {
  public:
   /// Builds the hull of `points`; `with_volume` also computes its 6-D volume.
   QhullHull(std::span<const Wrench> points, bool with_volume) noexcept {
-    qh_ = static_cast<qhT*>(std::calloc(1, sizeof(qhT)));
-    sink_ = fmemopen(message_, sizeof message_ - 1, "w");
-    if (qh_ == nullptr || sink_ == nullptr) return;
-    coordinates_ = static_cast<coordT*>(std::malloc(points.size() * 6 * sizeof(coordT)));
-    if (coordinates_ == nullptr) return;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      for (int k = 0; k < 6; ++k) coordinates_[6 * i + k] = points[i][k];
-    }
-    char options[16] = "qhull Qt";
-    if (with_volume) options[8] = ' ', options[9] = 'F', options[10] = 'A', options[11] = '\0';
-    qh_zero(qh_, sink_);
-    exit_code_ = qh_new_qhull(qh_, 6, static_cast<int>(points.size()), coordinates_, False,
-                              options, nullptr, sink_);
-    started_ = true;
-    if (exit_code_ == 0) {
-      for (facetT* facet = qh_->facet_list; facet != nullptr && facet->next != nullptr;
-           facet = facet->next) {
-        if (facet->normal == nullptr) exit_code_ = qh_ERRother;
-      }
-    }
-    if (exit_code_ == 0 && with_volume) {
-      if (qh_->hasAreaVolume) {
-        volume_ = qh_->totvol;
-      } else {
-        exit_code_ = qh_ERRother;
-      }
-    }
+    build(points.empty() ? nullptr : points.front().data(), 6, points.size(), with_volume);
+  }
+
+  /// Builds the hull of `count` points of dimension `dim` stored contiguously at `data`.
+  QhullHull(const double* data, int dim, std::size_t count, bool with_volume) noexcept {
+    build(data, dim, count, with_volume);
   }
 
   ~QhullHull() {
@@ -82,7 +61,7 @@ class QhullHull {
   /// The 6-D volume (requires `with_volume`).
   double volume() const noexcept { return volume_; }
 
-  /// Calls `f(normal, offset)` for every facet: the outward unit normal (6 doubles) and the
+  /// Calls `f(normal, offset)` for every facet: the outward unit normal (dim doubles) and the
   /// offset with normal . x + offset <= 0 inside the hull.
   template <typename F>
   void for_each_facet(F&& f) const {
@@ -101,6 +80,35 @@ class QhullHull {
   }
 
  private:
+  void build(const double* data, int dim, std::size_t count, bool with_volume) noexcept {
+    qh_ = static_cast<qhT*>(std::calloc(1, sizeof(qhT)));
+    sink_ = fmemopen(message_, sizeof message_ - 1, "w");
+    if (qh_ == nullptr || sink_ == nullptr || count == 0) return;
+    const std::size_t n = count * static_cast<std::size_t>(dim);
+    coordinates_ = static_cast<coordT*>(std::malloc(n * sizeof(coordT)));
+    if (coordinates_ == nullptr) return;
+    for (std::size_t i = 0; i < n; ++i) coordinates_[i] = data[i];
+    char options[16] = "qhull Qt";
+    if (with_volume) options[8] = ' ', options[9] = 'F', options[10] = 'A', options[11] = '\0';
+    qh_zero(qh_, sink_);
+    exit_code_ = qh_new_qhull(qh_, dim, static_cast<int>(count), coordinates_, False, options,
+                              nullptr, sink_);
+    started_ = true;
+    if (exit_code_ == 0) {
+      for (facetT* facet = qh_->facet_list; facet != nullptr && facet->next != nullptr;
+           facet = facet->next) {
+        if (facet->normal == nullptr) exit_code_ = qh_ERRother;
+      }
+    }
+    if (exit_code_ == 0 && with_volume) {
+      if (qh_->hasAreaVolume) {
+        volume_ = qh_->totvol;
+      } else {
+        exit_code_ = qh_ERRother;
+      }
+    }
+  }
+
   qhT* qh_ = nullptr;
   coordT* coordinates_ = nullptr;
   std::FILE* sink_ = nullptr;
