@@ -76,6 +76,9 @@ class Hand {
     return v;
   }
 
+  /// The base of chain `c` in the palm frame.
+  const Pose& chain_base(int c) const noexcept { return chain_base_[static_cast<std::size_t>(c)]; }
+
   /// The joints of chain `c`: indices [first, last).
   std::pair<int, int> chain_joints(int c) const noexcept {
     return chain_joints_[static_cast<std::size_t>(c)];
