@@ -24,6 +24,11 @@ foreach(module IN LISTS GRASPDB_TEST_MODULES)
   endforeach()
 endforeach()
 
+# The custom-hand test includes the example's hand header (examples/custom_hand/).
+if(TARGET test_hand_custom_hand)
+  target_include_directories(test_hand_custom_hand PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endif()
+
 # The installed package, used from a separate project exactly as a user would.
 add_test(NAME downstream.find_package
          COMMAND ${CMAKE_COMMAND}
