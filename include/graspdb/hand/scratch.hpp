@@ -31,6 +31,8 @@ struct HandScratch {
   std::vector<MeshContact> link_contacts;
   std::vector<Contact> contacts;
   std::vector<Wrench> wrenches;
+  /// Friction-cone forces of virtual contacts (the planners' potential-quality energy).
+  std::vector<Vec3> forces;
   QualityScratch quality;
 };
 
