@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -20,8 +19,6 @@
 
 namespace graspdb {
 namespace {
-
-constexpr double pi = std::numbers::pi;
 
 Pose random_pose(Rng& rng) {
   Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
