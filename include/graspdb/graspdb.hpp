@@ -74,6 +74,10 @@
 #include "graspdb/shape/voxelizer.hpp"
 #include "graspdb/shape/zernike.hpp"
 #include "graspdb/shape/zernike_basis.hpp"
+// planner
+#include "graspdb/planner/annealing.hpp"
+#include "graspdb/planner/annealing_neighbour.hpp"
+#include "graspdb/planner/annealing_schedule.hpp"
 // database
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
