@@ -14,6 +14,7 @@ int run_massprops(const Words& words);
 int run_quality(const Words& words);
 int run_hand(const Words& words);
 int run_grasp(const Words& words);
+int run_eigengrasp(const Words& words);
 int run_generate(const Words& words);
 int run_descriptor(const Words& words);
 

@@ -31,6 +31,10 @@ constexpr Subcommand subcommands[] = {
      "grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D] [--scale S] "
      "[--json]",
      graspdb::cli::run_grasp},
+    {"eigengrasp",
+     "eigengrasp MESH --hand H [--grasps N] [--time-limit S] [--seed N] [--threads N] "
+     "[--no-polish] [--scale S] [--child-quality epsilon|graspit] [--json]",
+     graspdb::cli::run_eigengrasp},
     {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
     {"descriptor", "descriptor MESH [--resolution N] [--order N] [--json]",
      graspdb::cli::run_descriptor},

@@ -126,3 +126,37 @@ graspdb_cli_test(grasp_inside 1 ARGS grasp ${data}/sphere.off --hand human --pos
 graspdb_cli_test(grasp_missing_pose 2 ARGS grasp ${data}/sphere.off --hand human STDERR "missing --pose")
 graspdb_cli_test(grasp_missing_file 1 ARGS grasp ${data}/absent.off --hand human --pose 0,0,1,1,0,0,0
   STDERR "absent.off")
+
+# graspdb eigengrasp: the rubber Barrett finds two form-closure grasps of a 4 cm ball, each with
+# its pre-grasp (pose, DOFs, amplitudes), grasp, contacts and a positive epsilon; a far too
+# large ball (10 m) yields none before the time limit, which is not an error.
+graspdb_cli_test(eigengrasp_ball_json 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
+  --hand barrett-rubber --grasps 2 --seed 3 --json
+  STDOUT "^{\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*sphere.off\",\"grasps\":\\[{\"pregrasp\":{\"position\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"orientation\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"joints\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"eigen\":\\[[-0-9.e]+,[-0-9.e]+\\]},\"grasp\":{\"position\":.*\"contacts\":\\[{\"point\":.*\"mu\":1,\"link\":.*\"epsilon\":0\\.[0-9]*[1-9].*},{\"pregrasp\".*\\],\"evaluations\":[1-9][0-9]*,\"seconds\":[0-9.e]+,\"status\":\"found\",\"seeds\":[1-9][0-9]*,\"refinements\":[1-9][0-9]*,.*\"epsilon_before_polish\":0\\.[0-9]+,\"epsilon_after_polish\":0\\.[0-9]+")
+graspdb_cli_test(eigengrasp_human_table 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
+  --hand human --grasps 1 --no-polish
+  STDOUT "sphere.off with human: 1 grasps in [0-9.]+ s \\(found; [0-9]+ evaluations.*\n  rank +epsilon +volume +contacts")
+graspdb_cli_test(eigengrasp_graspit_child 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
+  --hand barrett-metal --grasps 1 --child-quality graspit --json
+  STDOUT "\"status\":\"found\",.*\"child_quality\":\"graspit\",\"polish\":true,\"scale\":0.08}")
+graspdb_cli_test(eigengrasp_too_large 0 ARGS eigengrasp ${data}/sphere.off --scale 20
+  --hand barrett-metal --time-limit 2 --json
+  STDOUT "\"grasps\":\\[\\],.*\"status\":\"time_limit\",")
+graspdb_cli_test(eigengrasp_unknown_hand 1 ARGS eigengrasp ${data}/sphere.off --hand shadow
+  STDERR "unknown hand; known hands:")
+graspdb_cli_test(eigengrasp_missing_file 1 ARGS eigengrasp ${data}/absent.off --hand human
+  STDERR "absent.off")
+graspdb_cli_test(eigengrasp_missing_hand 2 ARGS eigengrasp ${data}/sphere.off STDERR "missing --hand H")
+graspdb_cli_test(eigengrasp_bad_grasps 2 ARGS eigengrasp ${data}/sphere.off --hand human --grasps 1.5
+  STDERR "--grasps must be an integer in \\[0, 100000\\], got '1.5'")
+graspdb_cli_test(eigengrasp_bad_threads 2 ARGS eigengrasp ${data}/sphere.off --hand human --threads 0
+  STDERR "--threads must be an integer in \\[1, 256\\]")
+graspdb_cli_test(eigengrasp_bad_time_limit 2 ARGS eigengrasp ${data}/sphere.off --hand human
+  --time-limit -1 STDERR "--time-limit must be non-negative")
+graspdb_cli_test(eigengrasp_bad_child_quality 2 ARGS eigengrasp ${data}/sphere.off --hand human
+  --child-quality volume STDERR "--child-quality must be epsilon or graspit")
+graspdb_cli_test(eigengrasp_bad_scale 2 ARGS eigengrasp ${data}/sphere.off --hand human --scale 0
+  STDERR "--scale must be positive")
+graspdb_cli_test(eigengrasp_unknown_flag 2 ARGS eigengrasp ${data}/sphere.off --hand human --polish
+  STDERR "unknown option --polish")
+graspdb_cli_test(eigengrasp_no_mesh 2 ARGS eigengrasp --hand human STDERR "missing MESH")

@@ -1,0 +1,158 @@
+// graspdb eigengrasp MESH --hand H [--grasps N] [--time-limit S] [--seed N] [--threads N]
+// [--no-polish] [--scale S] [--child-quality epsilon|graspit] [--json]: scale the mesh by S
+// about its centre of mass (default 1), run the eigengrasp planner (planner/
+// eigengrasp_planner.hpp) until N form-closure grasps (default 15) or S seconds (default 1200,
+// the paper's cap), and print each grasp, best epsilon first: the pre-grasp (approach-frame
+// pose in the object frame, metres, w x y z quaternion; DOFs; eigengrasp amplitudes), the grasp
+// (pose and DOFs after approach and autograsp), its contacts (inward normals), epsilon, volume;
+// then the run statistics. Running out of time is not an error: exit 0, "status":"time_limit".
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "hand_report.hpp"
+#include "json.hpp"
+#include "graspdb/geometry/object.hpp"
+#include "graspdb/geometry/transform.hpp"
+#include "graspdb/hand/registry.hpp"
+#include "graspdb/planner/eigengrasp_planner.hpp"
+
+namespace graspdb::cli {
+
+namespace {
+
+/// `flag` as an integer in [low, high] (fallback when absent); anything else is a usage error.
+std::int64_t integer_flag(const Arguments& args, const std::string& flag, std::int64_t fallback,
+                          std::int64_t low, std::int64_t high) {
+  const auto text = args.value(flag);
+  if (!text) return fallback;
+  std::int64_t value = 0;
+  const char* end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
+  if (ec != std::errc() || ptr != end || value < low || value > high) {
+    throw UsageError(flag + " must be an integer in [" + std::to_string(low) + ", " +
+                     std::to_string(high) + "], got '" + *text + "'");
+  }
+  return value;
+}
+
+/// A pose and its DOFs as the shared JSON shape (DESIGN.md section 5).
+void write_hand_pose(JsonWriter& json, const Pose& pose, const std::vector<double>& dofs) {
+  write_pose(json, pose);
+  json.field("joints", dofs);
+}
+
+}  // namespace
+
+int run_eigengrasp(const Words& words) {
+  const Arguments args(words,
+                       {"--hand", "--grasps", "--time-limit", "--seed", "--threads", "--scale",
+                        "--child-quality"},
+                       {"--no-polish"});
+  args.expect_positionals(1);
+  const std::string path = args.positional(0, "MESH");
+  const auto hand_name = args.value("--hand");
+  if (!hand_name) throw UsageError("missing --hand H");
+
+  EigengraspPlannerOptions options;
+  options.grasps = static_cast<int>(integer_flag(args, "--grasps", 15, 0, 100000));
+  options.time_limit = args.number("--time-limit", options.time_limit);
+  if (!(options.time_limit >= 0.0)) throw UsageError("--time-limit must be non-negative");
+  options.seed = static_cast<std::uint64_t>(
+      integer_flag(args, "--seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  options.threads = static_cast<int>(integer_flag(args, "--threads", 1, 1, 256));
+  options.polish = !args.has("--no-polish");
+  if (const auto q = args.value("--child-quality")) {
+    if (*q == "epsilon") {
+      options.child_quality = ChildQuality::epsilon;
+    } else if (*q == "graspit") {
+      options.child_quality = ChildQuality::graspit;
+    } else {
+      throw UsageError("--child-quality must be epsilon or graspit, got '" + *q + "'");
+    }
+  }
+  const double scale = args.number("--scale", 1.0);
+  if (!(scale > 0.0)) throw UsageError("--scale must be positive");
+
+  Object object = load_object(path);
+  if (scale != 1.0) object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
+
+  return with_hand(*hand_name, [&](const auto& hand) {
+    if (!args.json() && isatty(fileno(stderr)) != 0) {
+      std::fprintf(stderr, "planning up to %d grasps for %.1f s at most...\n", options.grasps,
+                   options.time_limit);
+    }
+    const EigengraspPlannerResult result = plan_eigengrasp(hand, object, options);
+    const char* status = planner_status_name(result.status);
+    if (args.json()) {
+      JsonWriter json;
+      json.begin_object();
+      json.field("hand", hand.name()).field("mesh", object.name());
+      json.key("grasps").begin_array();
+      for (const Grasp& g : result.grasps) {
+        json.begin_object();
+        json.key("pregrasp").begin_object();
+        write_hand_pose(json, g.pregrasp_pose, g.pregrasp_dofs);
+        json.field("eigen", g.pregrasp_eigen);
+        json.end_object();
+        json.key("grasp").begin_object();
+        write_hand_pose(json, g.grasp_pose, g.grasp_dofs);
+        json.field("joint_angles", g.grasp_joints);
+        json.end_object();
+        write_contacts(json, hand, g.contacts);
+        json.field("epsilon", g.epsilon).field("volume", g.volume).field("energy", g.energy);
+        json.end_object();
+      }
+      json.end_array();
+      json.field("evaluations", result.evaluations).field("seconds", result.seconds);
+      json.field("status", status).field("seeds", result.seeds);
+      json.field("refinements", result.refinements);
+      json.field("polish_evaluations", result.polish_evaluations);
+      json.field("polish_seconds", result.polish_seconds);
+      json.field("epsilon_before_polish", result.epsilon_before_polish);
+      json.field("epsilon_after_polish", result.epsilon_after_polish);
+      json.field("seed", static_cast<std::int64_t>(options.seed));
+      json.field("child_quality",
+                 options.child_quality == ChildQuality::epsilon ? "epsilon" : "graspit");
+      json.field("polish", options.polish).field("scale", scale);
+      json.end_object();
+      std::printf("%s\n", json.str().c_str());
+      return 0;
+    }
+    std::printf("%s with %.*s: %zu grasps in %.2f s (%s; %lld evaluations, %d seeds, %d "
+                "refinements)\n",
+                object.name().c_str(), static_cast<int>(hand.name().size()), hand.name().data(),
+                result.grasps.size(), result.seconds, status,
+                static_cast<long long>(result.evaluations), result.seeds, result.refinements);
+    if (options.polish) {
+      std::printf("  polish: mean epsilon %.6g -> %.6g in %.2f s (%lld evaluations)\n",
+                  result.epsilon_before_polish, result.epsilon_after_polish,
+                  result.polish_seconds, static_cast<long long>(result.polish_evaluations));
+    }
+    if (result.grasps.empty()) return 0;
+    std::printf("  %4s %10s %10s %8s  %-30s  %s\n", "rank", "epsilon", "volume", "contacts",
+                "pre-grasp position (m)", "eigen");
+    for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+      const Grasp& g = result.grasps[i];
+      const Vec3 p = g.pregrasp_pose.translation();
+      char position[64];
+      std::snprintf(position, sizeof position, "%9.5f %9.5f %9.5f", p.x(), p.y(), p.z());
+      std::printf("  %4zu %10.6f %10.4g %8zu  %-30s ", i + 1, g.epsilon, g.volume,
+                  g.contacts.size(), position);
+      for (double a : g.pregrasp_eigen) std::printf(" %.4g", a);
+      std::printf("\n");
+    }
+    return 0;
+  });
+}
+
+}  // namespace graspdb::cli
