@@ -18,6 +18,7 @@
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/hand/virtual_contacts.hpp"
 
 namespace graspdb {
 namespace {
@@ -183,6 +184,33 @@ TEST(CustomHand, EigengraspsRoundTrip) {
   const Eigen::Vector2d p = dofs_to_eigengrasp(hand, off);
   EXPECT_NEAR(p[0], 0.5 - 20.0 * D::deg, 1e-12);
   EXPECT_NEAR(p[1], std::sqrt(3.0) * (0.9 - 0.8), 1e-12);
+}
+
+TEST(CustomHand, DerivedVirtualContactsLieOnTheGrippingFaces) {
+  // The policy lists no virtual contacts, so they come from its geometry: four on the palm's
+  // working surface pushing along +z, and on every closing link the centre of its gripping
+  // face (+y of the link frame: 9 mm for the proximal boxes, 8 mm for the distal pads)
+  // pushing along +y; the fingertips add one more near the tip. The turrets, moved only by
+  // the velocity-0 scissor DOF, have none.
+  const Hand<Gripper> hand;
+  const std::vector<VirtualContact> contacts = virtual_contacts(hand);
+  ASSERT_EQ(contacts.size(), 4u + 3u * 3u);
+  int palm = 0, tips = 0;
+  for (const VirtualContact& v : contacts) {
+    if (v.link == 0) {
+      ++palm;
+      EXPECT_NEAR(v.point.z(), 0.0, 1e-12);
+      EXPECT_LT((v.normal - Vec3::UnitZ()).norm(), 1e-12);
+      continue;
+    }
+    const bool distal = v.link == b_tip || v.link == c_tip || v.link == a_tip;
+    EXPECT_TRUE(distal || v.link == 2 || v.link == 5 || v.link == a_proximal) << v.link;
+    EXPECT_NEAR(v.point.y(), distal ? 0.008 : 0.009, 1e-7) << v.link;
+    EXPECT_GT(v.normal.y(), 0.97) << v.link;
+    tips += v.mu == 1.0 ? 1 : 0;
+  }
+  EXPECT_EQ(palm, 4);
+  EXPECT_EQ(tips, 3);
 }
 
 // The example's grasp: the palm facing down from 0.2 m above, preshaped open, approached
