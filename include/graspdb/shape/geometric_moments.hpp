@@ -6,10 +6,10 @@
 /// Normalisation (Novotni and Klein's, the reference implementation's): the frame is centred
 /// at the centroid c of the occupied voxel centres and scaled by 1 / (2 rho), rho the RMS
 /// distance of the occupied voxel centres from c, so y = (x - c) / (2 rho) along the grid's
-/// axes. Twice the RMS
-/// radius rather than the bounding sphere because it is an average over the whole solid: a
-/// stray fragment, a spike or a scan's outlier points barely move it, whereas they can set
-/// the bounding radius and shrink the real shape to a fraction of the ball. Both c and rho
+/// axes. Twice the RMS radius rather than the bounding sphere because it is an average over
+/// the whole solid: a stray fragment, a spike or a scan's outlier points barely move it,
+/// whereas they can set the bounding radius and shrink the real shape to a fraction of the
+/// ball. Both c and rho
 /// come from the same voxels the moments sum over, so the result is invariant to moving,
 /// rotating and scaling the model up to sampling (and exactly invariant to scaling for the
 /// same voxels). Typical solids fit easily (a ball of radius R has rho = 0.775 R and maps to

@@ -88,7 +88,9 @@ struct VoxelizerOptions {
   /// The grid's axes in the object frame, a rotation (identity: grid planes along the
   /// coordinate planes).
   Mat3 orientation = generic_grid_orientation();
+  /// How crossings decide inside (parity: any orientation; nonzero: unions of parts).
   FillRule rule = FillRule::parity;
+  /// Which rays decide (automatic: one family for a watertight mesh, the vote otherwise).
   FillAxes axes = FillAxes::automatic;
 };
 

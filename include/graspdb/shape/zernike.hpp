@@ -18,8 +18,9 @@
 /// F_11 vanishes by the centring (when no voxel falls outside the ball). Values are
 /// dimensionless; F_00 = Omega_000 is the model's volume in the frame, 0.269 for a ball.
 ///
-/// Cost at 64^3 on one core: about 3 ms a model, most of it voxelising and summing the
-/// moments (benchmarks/results/shape.json).
+/// Cost at 64^3 on one core (thread CPU time, benchmarks/results/shape.json): about 1 ms for
+/// a prepared Object of 10k triangles (2.4 ms at 100k), 3 ms for an open one (the three-axis
+/// vote), 0.7 ms of it the frame, moments and tables; a bare TriMesh adds its mass properties.
 
 #include <complex>
 #include <cstddef>
