@@ -16,3 +16,9 @@ foreach(source IN LISTS GRASPDB_MICRO_BENCHMARKS)
     target_compile_definitions(bench_${stem} PRIVATE GRASPDB_HAVE_FCL=1)
   endif()
 endforeach()
+
+# Whole-pipeline benchmarks (plain executables, run by hand, not by ctest): pipeline_<stem>.
+graspdb_add_executable(pipeline_eigengrasp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/eigengrasp.cpp)
+target_compile_definitions(pipeline_eigengrasp PRIVATE
+  GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
