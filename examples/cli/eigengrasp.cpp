@@ -54,10 +54,10 @@ void write_hand_pose(JsonWriter& json, const Pose& pose, const std::vector<doubl
 }  // namespace
 
 int run_eigengrasp(const Words& words) {
-  const Arguments args(words,
-                       {"--hand", "--grasps", "--time-limit", "--seed", "--threads", "--scale",
-                        "--child-quality"},
-                       {"--no-polish"});
+  const Arguments args(
+      words,
+      {"--hand", "--grasps", "--time-limit", "--seed", "--threads", "--scale", "--child-quality"},
+      {"--no-polish"});
   args.expect_positionals(1);
   const std::string path = args.positional(0, "MESH");
   const auto hand_name = args.value("--hand");
@@ -84,7 +84,8 @@ int run_eigengrasp(const Words& words) {
   if (!(scale > 0.0)) throw UsageError("--scale must be positive");
 
   Object object = load_object(path);
-  if (scale != 1.0) object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
+  if (scale != 1.0)
+    object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
 
   return with_hand(*hand_name, [&](const auto& hand) {
     if (!args.json() && isatty(fileno(stderr)) != 0) {
@@ -128,15 +129,16 @@ int run_eigengrasp(const Words& words) {
       std::printf("%s\n", json.str().c_str());
       return 0;
     }
-    std::printf("%s with %.*s: %zu grasps in %.2f s (%s; %lld evaluations, %d seeds, %d "
-                "refinements)\n",
-                object.name().c_str(), static_cast<int>(hand.name().size()), hand.name().data(),
-                result.grasps.size(), result.seconds, status,
-                static_cast<long long>(result.evaluations), result.seeds, result.refinements);
+    std::printf(
+        "%s with %.*s: %zu grasps in %.2f s (%s; %lld evaluations, %d seeds, %d "
+        "refinements)\n",
+        object.name().c_str(), static_cast<int>(hand.name().size()), hand.name().data(),
+        result.grasps.size(), result.seconds, status, static_cast<long long>(result.evaluations),
+        result.seeds, result.refinements);
     if (options.polish) {
       std::printf("  polish: mean epsilon %.6g -> %.6g in %.2f s (%lld evaluations)\n",
-                  result.epsilon_before_polish, result.epsilon_after_polish,
-                  result.polish_seconds, static_cast<long long>(result.polish_evaluations));
+                  result.epsilon_before_polish, result.epsilon_after_polish, result.polish_seconds,
+                  static_cast<long long>(result.polish_evaluations));
     }
     if (result.grasps.empty()) return 0;
     std::printf("  %4s %10s %10s %8s  %-30s  %s\n", "rank", "epsilon", "volume", "contacts",
