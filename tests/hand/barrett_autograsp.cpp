@@ -289,3 +289,50 @@ TEST(BarrettCollision, FingersCrossingEachOtherCollide) {
 
 }  // namespace
 }  // namespace graspdb
+
+namespace graspdb {
+namespace {
+
+TEST(GraspContacts, APalmFlatOnABoxPushesStraightDownAndAloneIsNoClosure) {
+  // The palm's working face 0.05 mm above a box top: every contact, rim edges included,
+  // pushes along -z, and the coplanar set is reduced to the corners of its hull.
+  const Hand<Barrett<Rubber>> hand;
+  HandScratch<Barrett<Rubber>> scratch;
+  const Object box(make_box(Vec3(0.08, 0.05, 0.12)), "box");
+  auto state = HandState<Barrett<Rubber>>::at(hand, test::approach_pose(Vec3(0, 0.01, 0.06005), -Vec3::UnitZ()),
+                                              Hand<Barrett<Rubber>>::Dofs::Zero());
+  place_links(hand, state, scratch);
+  find_grasp_contacts(hand, box, scratch);
+  std::vector<Contact> palm;
+  for (const Contact& c : scratch.contacts) {
+    if (c.link == 0) palm.push_back(c);
+  }
+  ASSERT_GE(palm.size(), 3u);
+  EXPECT_LE(palm.size(), 8u);
+  for (const Contact& c : palm) EXPECT_LT((c.normal - (-Vec3::UnitZ())).norm(), 1e-6);
+  const auto q = hand_grasp_quality(hand, box, palm, scratch);
+  EXPECT_FALSE(q.form_closure);
+}
+
+TEST(GraspContacts, CoplanarContactsKeepTheirHullCorners) {
+  std::vector<Contact> contacts;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) contacts.push_back(make_contact(Vec3(0.01 * i, 0.01 * j, 0.0), -Vec3::UnitZ(), 1.0, 0));
+  }
+  contacts.push_back(make_contact(Vec3(0.02, 0.02, 0.05), Vec3::UnitX(), 1.0, 0));
+  std::vector<std::size_t> order;
+  detail::compact_coplanar(contacts, 0, order);
+  // The 5 x 5 grid keeps its 4 corners; the lone contact with another normal stays.
+  ASSERT_EQ(contacts.size(), 5u);
+  int corners = 0;
+  for (const Contact& c : contacts) {
+    if (c.normal.z() < -0.5) {
+      EXPECT_TRUE((c.point.x() == 0.0 || c.point.x() == 0.04) && (c.point.y() == 0.0 || c.point.y() == 0.04));
+      ++corners;
+    }
+  }
+  EXPECT_EQ(corners, 4);
+}
+
+}  // namespace
+}  // namespace graspdb

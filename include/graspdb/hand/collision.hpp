@@ -68,24 +68,33 @@ bool link_hits_object(const Hand<H>& hand, int k, const Object& object,
   return false;
 }
 
-/// Whether links k and m, at their poses in `scratch.world_links`, interpenetrate.
+/// The gap (m) between links k and m at their poses in `scratch.world_links`, or `cap` when
+/// larger (bounding balls first).
 template <HandModel H>
-bool links_overlap(const Hand<H>& hand, int k, int m, const HandScratch<H>& scratch) noexcept {
+double link_pair_gap(const Hand<H>& hand, int k, int m, const HandScratch<H>& scratch,
+                     double cap) noexcept {
   const Pose& pk = scratch.world_links[static_cast<std::size_t>(k)];
   const Pose& pm = scratch.world_links[static_cast<std::size_t>(m)];
-  if ((pk.translation() - pm.translation()).norm() >= hand.link_radius(k) + hand.link_radius(m)) {
-    return false;
-  }
+  const double apart = (pk.translation() - pm.translation()).norm() - hand.link_radius(k) -
+                       hand.link_radius(m);
+  if (apart >= cap) return cap;
+  double gap = cap;
   const auto [fk, lk] = hand.link_shapes(k);
   const auto [fm, lm] = hand.link_shapes(m);
   for (int a = fk; a < lk; ++a) {
     const PlacedShape& sa = hand.shapes()[static_cast<std::size_t>(a)];
     for (int b = fm; b < lm; ++b) {
       const PlacedShape& sb = hand.shapes()[static_cast<std::size_t>(b)];
-      if (shapes_overlap(sa.shape, pk * sa.offset, sb.shape, pm * sb.offset)) return true;
+      gap = std::min(gap, shape_gap(sa.shape, pk * sa.offset, sb.shape, pm * sb.offset, gap));
     }
   }
-  return false;
+  return gap;
+}
+
+/// Whether links k and m, at their poses in `scratch.world_links`, interpenetrate.
+template <HandModel H>
+bool links_overlap(const Hand<H>& hand, int k, int m, const HandScratch<H>& scratch) noexcept {
+  return link_pair_gap(hand, k, m, scratch, 0.0) < 0.0;
 }
 
 }  // namespace detail

@@ -30,6 +30,7 @@ struct HandScratch {
   std::vector<MeshContact> mesh_contacts;
   std::vector<MeshContact> link_contacts;
   std::vector<Contact> contacts;
+  std::vector<std::size_t> hull_order;
   std::vector<Wrench> wrenches;
   /// Friction-cone forces of virtual contacts (the planners' potential-quality energy).
   std::vector<Vec3> forces;

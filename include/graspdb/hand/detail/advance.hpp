@@ -60,29 +60,6 @@ double link_object_gap(const Hand<H>& hand, int k, const Object& object,
   return gap;
 }
 
-/// The gap (m) between links k and m at their poses in `scratch.world_links`, or `cap` when
-/// larger (bounding balls first).
-template <HandModel H>
-double link_pair_gap(const Hand<H>& hand, int k, int m, const HandScratch<H>& scratch,
-                     double cap) noexcept {
-  const Pose& pk = scratch.world_links[static_cast<std::size_t>(k)];
-  const Pose& pm = scratch.world_links[static_cast<std::size_t>(m)];
-  const double apart = (pk.translation() - pm.translation()).norm() - hand.link_radius(k) -
-                       hand.link_radius(m);
-  if (apart >= cap) return cap;
-  double gap = cap;
-  const auto [fk, lk] = hand.link_shapes(k);
-  const auto [fm, lm] = hand.link_shapes(m);
-  for (int a = fk; a < lk; ++a) {
-    const PlacedShape& sa = hand.shapes()[static_cast<std::size_t>(a)];
-    for (int b = fm; b < lm; ++b) {
-      const PlacedShape& sb = hand.shapes()[static_cast<std::size_t>(b)];
-      gap = std::min(gap, shape_gap(sa.shape, pk * sa.offset, sb.shape, pm * sb.offset, gap));
-    }
-  }
-  return gap;
-}
-
 /// Advances `place(s)` (which must set `scratch.world_links` for parameter s) from 0 toward
 /// `s_end`, link k's points moving at most `speed[k]` per unit s (0: k does not move). Stops
 /// at the first s where a moving link comes within `tolerance` of the object or, with
