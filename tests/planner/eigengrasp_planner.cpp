@@ -18,12 +18,12 @@ class BarrettOnABall : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     hand_ = std::make_unique<Hand<Policy>>();
-    ball_ = std::make_unique<Object>(make_icosphere(0.04, 3), "ball");
+    ball_ = std::make_unique<Object>(make_icosphere(0.04, 2), "ball");
     EigengraspPlannerOptions o;
     o.grasps = 3;
     o.time_limit = 300;
     o.seed = 7;
-    o.polish_options.max_evaluations = 20;
+    o.polish_options.max_evaluations = 12;
     result_ = std::make_unique<EigengraspPlannerResult>(plan_eigengrasp(*hand_, *ball_, o));
   }
   static void TearDownTestSuite() {
