@@ -129,7 +129,7 @@ PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const Searc
   opt.set_max_objective(
       [](unsigned, const double* xs, double*, void* data) {
         const auto& f = *static_cast<const Objective*>(data);
-        return f(std::vector<double>(xs, xs + dim));
+        return f(std::vector<double>(xs, xs + SearchSpace<H>::dim));
       },
       const_cast<void*>(static_cast<const void*>(&objective)));
   double value = 0.0;
