@@ -150,12 +150,15 @@ TEST(Degenerate, WhereQhullFailsTheFastPathStillAnswers) {
     EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
     if (hull.status != QualityStatus::hull_failed) continue;
     ++failures;
-    EXPECT_EQ(hull.volume, 0.0);
+    EXPECT_EQ(hull.epsilon, 0.0);
     const EpsilonResult fast = epsilon_quality(w, scratch);
     EXPECT_TRUE(fast.status == QualityStatus::ok || fast.status == QualityStatus::origin_outside);
     const GraspQuality q = grasp_quality(w, scratch, VolumePolicy::always);
     EXPECT_EQ(q.epsilon, fast.epsilon);
-    EXPECT_EQ(q.status, QualityStatus::hull_failed);
+    // A hull Qhull built only with wide merges keeps its volume; one it could not build at
+    // all leaves the volume 0 and says so.
+    EXPECT_EQ(q.volume, hull.volume);
+    EXPECT_EQ(q.status, hull.volume > 0.0 ? fast.status : QualityStatus::hull_failed);
   }
   EXPECT_GT(failures, 0);
 }

@@ -33,7 +33,8 @@ struct GraspQuality {
 /// Epsilon by the fast path; when the volume is wanted, epsilon and volume from one Qhull
 /// hull instead (the hull is being built anyway; its epsilon equals the fast one to
 /// round-off). If that hull fails, epsilon still comes from the fast path and the volume is 0
-/// with status `hull_failed`. Never throws, never prints.
+/// with status `hull_failed`; a hull Qhull can build only with wide merges (near-coplanar
+/// contact sets) gives its volume, and epsilon again from the fast path. Never throws, never prints.
 inline GraspQuality grasp_quality(std::span<const Wrench> wrenches, QualityScratch& scratch,
                                   VolumePolicy policy = VolumePolicy::if_form_closure) noexcept {
   GraspQuality q;
@@ -44,6 +45,7 @@ inline GraspQuality grasp_quality(std::span<const Wrench> wrenches, QualityScrat
     if (!closure.form_closure) return q;
     want_volume = true;
   }
+  double wide_volume = 0.0;
   if (want_volume) {
     const HullQuality hull = hull_quality(wrenches, true);
     if (hull.status != QualityStatus::hull_failed) {
@@ -53,11 +55,14 @@ inline GraspQuality grasp_quality(std::span<const Wrench> wrenches, QualityScrat
       q.status = hull.status;
       return q;
     }
+    wide_volume = hull.volume;  // a hull built only with wide merges: its volume holds
   }
   const EpsilonResult e = epsilon_quality(wrenches, scratch);
   q.epsilon = e.epsilon;
   q.form_closure = e.status == QualityStatus::ok;
-  q.status = want_volume && !is_degenerate(e.status) ? QualityStatus::hull_failed : e.status;
+  q.volume = wide_volume;
+  q.status = want_volume && wide_volume == 0.0 && !is_degenerate(e.status) ? QualityStatus::hull_failed
+                                                                            : e.status;
   return q;
 }
 

@@ -14,7 +14,8 @@
 namespace graspdb::detail {
 
 struct HullMeasures {
-  /// `ok`, `origin_outside` or `hull_failed`.
+  /// `ok`, `origin_outside` or `hull_failed` (then `volume` may still hold the volume of a
+  /// hull Qhull could build only with wide merges).
   QualityStatus status = QualityStatus::hull_failed;
   double epsilon = 0.0;
   double volume = 0.0;
@@ -26,7 +27,8 @@ inline HullMeasures qhull_measures(std::span<const Wrench> wrenches, double scal
                                    bool with_volume) noexcept {
   HullMeasures m;
   const QhullHull hull(wrenches, with_volume);
-  if (!hull.ok()) return m;
+  if (hull.ok() && hull.wide()) m.volume = with_volume ? hull.volume() : 0.0;
+  if (!hull.ok() || hull.wide()) return m;
   double nearest = std::numeric_limits<double>::infinity();
   hull.for_each_facet([&](const double*, double offset) {
     nearest = std::min(nearest, -offset);

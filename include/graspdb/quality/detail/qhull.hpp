@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -58,6 +59,9 @@ class QhullHull {
   /// Qhull's exit code (`qh_ERRinput`, `qh_ERRsingular`, `qh_ERRprec`, ...), -1 if Qhull
   /// could not even be started (out of memory).
   int exit_code() const noexcept { return exit_code_; }
+  /// The hull needed Q12 (wide merges): its volume is sound to the merge width, its facets
+  /// are not exact enough for epsilon.
+  bool wide() const noexcept { return wide_; }
   /// The 6-D volume (requires `with_volume`).
   double volume() const noexcept { return volume_; }
 
@@ -88,12 +92,26 @@ class QhullHull {
     coordinates_ = static_cast<coordT*>(std::malloc(n * sizeof(coordT)));
     if (coordinates_ == nullptr) return;
     for (std::size_t i = 0; i < n; ++i) coordinates_[i] = data[i];
-    char options[16] = "qhull Qt";
-    if (with_volume) options[8] = ' ', options[9] = 'F', options[10] = 'A', options[11] = '\0';
-    qh_zero(qh_, sink_);
-    exit_code_ = qh_new_qhull(qh_, dim, static_cast<int>(count), coordinates_, False, options,
-                              nullptr, sink_);
-    started_ = true;
+    // A near-coplanar set (many contacts on one flat face) can make Qhull's merges "wide"
+    // (qh_ERRwide); Q12 accepts those merges, so such a set is retried with it, and the
+    // result is marked `wide`: good for the volume, not for epsilon.
+    for (const bool wide : {false, true}) {
+      char options[24] = "qhull Qt";
+      if (with_volume) std::strcat(options, " FA");
+      if (wide) std::strcat(options, " Q12");
+      if (started_) {
+        qh_freeqhull(qh_, !qh_ALL);
+        int unfreed_long = 0, unfreed_total = 0;
+        qh_memfreeshort(qh_, &unfreed_long, &unfreed_total);
+        for (std::size_t i = 0; i < n; ++i) coordinates_[i] = data[i];
+      }
+      qh_zero(qh_, sink_);
+      exit_code_ = qh_new_qhull(qh_, dim, static_cast<int>(count), coordinates_, False, options,
+                                nullptr, sink_);
+      started_ = true;
+      wide_ = wide;
+      if (exit_code_ != qh_ERRwide) break;
+    }
     if (exit_code_ == 0) {
       for (facetT* facet = qh_->facet_list; facet != nullptr && facet->next != nullptr;
            facet = facet->next) {
@@ -115,6 +133,7 @@ class QhullHull {
   char message_[512] = {};
   int exit_code_ = -1;
   bool started_ = false;
+  bool wide_ = false;
   double volume_ = 0.0;
 };
 
