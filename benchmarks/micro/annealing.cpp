@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,29 +17,11 @@
 
 #include "graspdb/planner/annealing.hpp"
 
-namespace {
-std::atomic<std::size_t> allocations{0};
-}  // namespace
-
-// GCC 12 mistakes the replaced pair for a mismatch once it inlines them.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace {
 
 using namespace graspdb;
+using bench::allocations;
 using Sa = SimulatedAnnealing<8>;
 constexpr double pi = std::numbers::pi;
 

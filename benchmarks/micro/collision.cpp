@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "allocation_counter.hpp"
+
 #include <array>
 #include <atomic>
 #include <cstdlib>
@@ -27,36 +29,13 @@
 #include <fcl/fcl.h>
 #endif
 
-// Every heap allocation in the process is counted, so each benchmark can report how many
-// its call makes (the toolkit's queries: none, with the contact vector reused).
-namespace {
-std::atomic<std::size_t> allocations{0};
-}  // namespace
-
-// GCC 12 mistakes the replaced pair for a mismatch once it inlines them.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace {
 
 using namespace graspdb;
 
-// Allocations per iteration since `before`.
-double allocations_per_call(const benchmark::State& state, std::size_t before) {
-  return double(allocations.load() - before) / double(state.iterations());
-}
+using bench::allocations;
+using bench::allocations_per_call;
 
 constexpr std::size_t pose_count = 1024;
 constexpr double contact_threshold = 0.003;
