@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <concepts>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -76,6 +77,22 @@ class Arguments {
   double number(const std::string& flag, double fallback) const {
     const auto text = value(flag);
     return text ? parse_number(flag, *text) : fallback;
+  }
+
+  /// `flag` as an integer in [low, high] (`fallback` when absent); anything else is a usage
+  /// error naming the flag and the range.
+  template <std::integral T>
+  T integer(const std::string& flag, T fallback, T low, T high) const {
+    const auto text = value(flag);
+    if (!text) return fallback;
+    T result = 0;
+    const char* end = text->data() + text->size();
+    const auto [ptr, ec] = std::from_chars(text->data(), end, result);
+    if (ec != std::errc() || ptr != end || result < low || result > high) {
+      throw UsageError(flag + " must be an integer in [" + std::to_string(low) + ", " +
+                       std::to_string(high) + "], got '" + *text + "'");
+    }
+    return result;
   }
 
   /// A comma-separated list of exactly `count` numbers, e.g. `--center 0,0.1,0`.

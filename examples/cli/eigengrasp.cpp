@@ -30,21 +30,6 @@ namespace graspdb::cli {
 
 namespace {
 
-/// `flag` as an integer in [low, high] (fallback when absent); anything else is a usage error.
-std::int64_t integer_flag(const Arguments& args, const std::string& flag, std::int64_t fallback,
-                          std::int64_t low, std::int64_t high) {
-  const auto text = args.value(flag);
-  if (!text) return fallback;
-  std::int64_t value = 0;
-  const char* end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
-  if (ec != std::errc() || ptr != end || value < low || value > high) {
-    throw UsageError(flag + " must be an integer in [" + std::to_string(low) + ", " +
-                     std::to_string(high) + "], got '" + *text + "'");
-  }
-  return value;
-}
-
 /// A pose and its DOFs as the shared JSON shape (DESIGN.md section 5).
 void write_hand_pose(JsonWriter& json, const Pose& pose, const std::vector<double>& dofs) {
   write_pose(json, pose);
@@ -64,12 +49,12 @@ int run_eigengrasp(const Words& words) {
   if (!hand_name) throw UsageError("missing --hand H");
 
   EigengraspPlannerOptions options;
-  options.grasps = static_cast<int>(integer_flag(args, "--grasps", 15, 0, 100000));
+  options.grasps = static_cast<int>(args.integer<std::int64_t>("--grasps", 15, 0, 100000));
   options.time_limit = args.number("--time-limit", options.time_limit);
   if (!(options.time_limit >= 0.0)) throw UsageError("--time-limit must be non-negative");
   options.seed = static_cast<std::uint64_t>(
-      integer_flag(args, "--seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
-  options.threads = static_cast<int>(integer_flag(args, "--threads", 1, 1, 256));
+      args.integer<std::int64_t>("--seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
+  options.threads = static_cast<int>(args.integer<std::int64_t>("--threads", 1, 1, 256));
   options.polish = !args.has("--no-polish");
   if (const auto q = args.value("--child-quality")) {
     if (*q == "epsilon") {

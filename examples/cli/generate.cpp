@@ -29,20 +29,6 @@ namespace graspdb::cli {
 
 namespace {
 
-std::uint64_t unsigned_flag(const Arguments& args, const std::string& flag, std::uint64_t fallback,
-                            std::uint64_t low, std::uint64_t high) {
-  const auto text = args.value(flag);
-  if (!text) return fallback;
-  std::uint64_t value = 0;
-  const char* end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
-  if (ec != std::errc() || ptr != end || value < low || value > high) {
-    throw UsageError(flag + " must be an integer in [" + std::to_string(low) + ", " +
-                     std::to_string(high) + "], got '" + *text + "'");
-  }
-  return value;
-}
-
 std::string number(double x) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
@@ -57,8 +43,8 @@ int run_generate(const Words& words) {
   const auto out_text = args.value("--out");
   if (!out_text) throw UsageError("missing --out DIR");
   const std::filesystem::path out = *out_text;
-  const auto count = unsigned_flag(args, "--count", 68, 1, 1000000);
-  const auto seed = unsigned_flag(args, "--seed", 1, 0, std::numeric_limits<std::int64_t>::max());
+  const auto count = args.integer<std::uint64_t>("--count", 68, 1, 1000000);
+  const auto seed = args.integer<std::uint64_t>("--seed", 1, 0, std::numeric_limits<std::int64_t>::max());
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
