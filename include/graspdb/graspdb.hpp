@@ -78,6 +78,7 @@
 #include "graspdb/planner/annealing.hpp"
 #include "graspdb/planner/annealing_neighbour.hpp"
 #include "graspdb/planner/annealing_schedule.hpp"
+#include "graspdb/planner/grasp_source.hpp"
 // database
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
