@@ -80,6 +80,8 @@
 #include "graspdb/planner/annealing_schedule.hpp"
 #include "graspdb/planner/grasp_source.hpp"
 // database
+#include "graspdb/database/build_jobs.hpp"
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
+#include "graspdb/database/model_set.hpp"
 #include "graspdb/database/object_set.hpp"

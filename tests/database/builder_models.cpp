@@ -1,0 +1,199 @@
+// Specification of what a build covers: the models of a directory (flat and PSB layouts,
+// classes from .cla files, errors naming the file), each model's record (rescale, radius,
+// centre, proper principal axes, descriptor, scaled radii), the job seeds and the shards.
+
+#include "graspdb/database/model_set.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "graspdb/database/build_jobs.hpp"
+#include "graspdb/database/cla.hpp"
+#include "graspdb/geometry/io/off.hpp"
+#include "graspdb/geometry/mass_properties.hpp"
+#include "graspdb/geometry/primitives.hpp"
+
+namespace graspdb {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory under the system's temporary directory, removed at the end.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / ("graspdb_builder_models_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string expect_error(const auto& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no Error thrown";
+  return {};
+}
+
+TEST(ModelSet, FindsFlatAndPsbLayoutsSortedByNameWithClassesFinestFirst) {
+  TempDir dir("layouts");
+  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m2.off");
+  fs::create_directories(dir.path() / "db" / "0" / "m10");
+  write_off(make_icosphere(0.04, 1), dir.path() / "db" / "0" / "m10" / "m10.off");
+  write_off(make_cylinder(0.03, 0.1, 12), dir.path() / "bunny.off");
+  write_off(make_box(Vec3(0.05, 0.05, 0.05)), dir.path() / "loose.off");  // no class
+  write_text(dir.path() / "notes.txt", "not a mesh");
+  write_cla(classification_from_paths(std::vector<std::pair<std::string, std::string>>{
+                {"2", "primitive/box"}, {"10", "primitive/sphere"}, {"bunny", "animal/rabbit"}}),
+            dir.path() / "test.cla");
+  const std::vector<ModelFile> models = find_models(dir.path());
+  ASSERT_EQ(models.size(), 4u);
+  EXPECT_EQ(models[0].name, "bunny");
+  EXPECT_EQ(models[1].name, "loose");
+  EXPECT_EQ(models[2].name, "m10");
+  EXPECT_EQ(models[3].name, "m2");
+  EXPECT_EQ(models[2].relative_path, "db/0/m10/m10.off");
+  EXPECT_EQ(models[3].relative_path, "m2.off");
+  EXPECT_TRUE(models[2].path.is_absolute());
+  EXPECT_EQ(models[0].tags, (std::vector<std::string>{"rabbit", "animal"}));
+  EXPECT_TRUE(models[1].tags.empty());
+  EXPECT_EQ(models[2].tags, (std::vector<std::string>{"sphere", "primitive"}));
+  EXPECT_EQ(models[3].tags, (std::vector<std::string>{"box", "primitive"}));
+}
+
+TEST(ModelSet, RefusesMissingDirectoriesEmptyDirectoriesAndDuplicateNames) {
+  EXPECT_NE(expect_error([] { find_models("/no/such/models/dir"); }).find("/no/such/models/dir"),
+            std::string::npos);
+  TempDir dir("errors");
+  EXPECT_NE(expect_error([&] { find_models(dir.path()); }).find("no mesh file"), std::string::npos);
+  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
+  fs::create_directories(dir.path() / "sub");
+  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "sub" / "m1.off");
+  EXPECT_NE(expect_error([&] { find_models(dir.path()); }).find("two mesh files define the model 'm1'"),
+            std::string::npos);
+}
+
+TEST(ModelSet, ClaIdWithoutAMeshIsAnErrorNamingTheClaFile) {
+  TempDir dir("cla");
+  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
+  write_cla(classification_from_paths(std::vector<std::pair<std::string, std::string>>{
+                {"1", "primitive/box"}, {"7", "primitive/box"}}),
+            dir.path() / "set.cla");
+  const std::string message = expect_error([&] { find_models(dir.path()); });
+  EXPECT_NE(message.find("set.cla"), std::string::npos) << message;
+  EXPECT_NE(message.find("model 7"), std::string::npos) << message;
+}
+
+TEST(ModelSet, MalformedMeshIsAnErrorNamingTheFile) {
+  TempDir dir("malformed");
+  write_text(dir.path() / "m3.off", "OFF\n3 1 0\n0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n");
+  const std::vector<ModelFile> models = find_models(dir.path());
+  ASSERT_EQ(models.size(), 1u);
+  ZernikeScratch scratch;
+  const std::string message = expect_error([&] { prepare_model(models[0], database_scales, true, scratch); });
+  EXPECT_NE(message.find("m3.off"), std::string::npos) << message;
+}
+
+TEST(ModelSet, PreparedRecordIsAtGraspableSizeWithProperAxesAndLinearScaledRadii) {
+  TempDir dir("prepare");
+  // A 1 m box: far too large, rescaled down to the 8 cm end of the range.
+  write_off(make_box(Vec3(1.0, 0.6, 0.3)), dir.path() / "m0.off");
+  const std::vector<ModelFile> models = find_models(dir.path());
+  ZernikeScratch scratch;
+  const PreparedModel m = prepare_model(models[0], database_scales, true, scratch);
+  EXPECT_LT(m.rescale, 1.0);
+  EXPECT_NEAR(m.approximate_radius, GraspableRange{}.max_radius, 1e-9);
+  EXPECT_NEAR(m.center_of_mass.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(m.principal_axes.determinant(), 1.0, 1e-12);
+  EXPECT_LT((m.principal_axes.transpose() * m.principal_axes - Mat3::Identity()).norm(), 1e-12);
+  // The longest axis of the box is x.
+  EXPECT_NEAR(std::abs(m.principal_axes(0, 0)), 1.0, 1e-9);
+  EXPECT_EQ(static_cast<std::size_t>(m.descriptor.size()), zernike_descriptor_size());
+  ASSERT_EQ(m.scaled_radii.size(), 4u);
+  for (const auto& [scale, radius] : m.scaled_radii) {
+    EXPECT_NEAR(radius, scale * m.approximate_radius, 1e-12) << scale;
+  }
+  // Without a descriptor the rest is the same.
+  const PreparedModel bare = prepare_model(models[0], database_scales, false, scratch);
+  EXPECT_EQ(bare.descriptor.size(), 0);
+  EXPECT_EQ(bare.rescale, m.rescale);
+  EXPECT_EQ(bare.digest, m.digest);
+}
+
+TEST(ModelSet, DigestFollowsTheFileBytes) {
+  TempDir dir("digest");
+  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m0.off");
+  write_off(make_box(Vec3(0.05, 0.06, 0.071)), dir.path() / "m1.off");
+  const std::vector<ModelFile> models = find_models(dir.path());
+  ZernikeScratch scratch;
+  EXPECT_NE(prepare_model(models[0], database_scales, false, scratch).digest,
+            prepare_model(models[1], database_scales, false, scratch).digest);
+}
+
+TEST(ModelSet, ScaledMeshScalesAboutTheCentreOfMass) {
+  TriMesh box = make_box(Vec3(0.1, 0.2, 0.3));
+  for (Vec3& v : box.vertices) v += Vec3(1.0, 2.0, 3.0);
+  const MassProperties before = mass_properties(box);
+  const MassProperties after = mass_properties(builder_scaled_mesh(box, 0.5, 1.5));
+  EXPECT_LT((after.center_of_mass - before.center_of_mass).norm(), 1e-12);
+  EXPECT_NEAR(after.approximate_radius, 0.75 * before.approximate_radius, 1e-12);
+}
+
+TEST(BuildJobs, ShardParsingAcceptsOnlyOneBasedIndicesUpToTheCount) {
+  EXPECT_EQ(parse_shard("1/1"), (Shard{1, 1}));
+  EXPECT_EQ(parse_shard("2/3"), (Shard{2, 3}));
+  for (const char* bad : {"3/2", "0/2", "1/0", "-1/2", "1", "a/2", "1/2x", "/2", "1/", ""}) {
+    const std::string message = expect_error([&] { parse_shard(bad); });
+    EXPECT_NE(message.find(std::string("'") + bad + "'"), std::string::npos) << message;
+  }
+  EXPECT_THROW(check_shard(Shard{0, 2}), Error);
+  EXPECT_THROW(check_shard(Shard{3, 2}), Error);
+}
+
+TEST(BuildJobs, ShardsPartitionTheJobs) {
+  for (int n = 1; n <= 5; ++n) {
+    for (std::size_t position = 0; position < 40; ++position) {
+      int owners = 0;
+      for (int i = 1; i <= n; ++i) owners += Shard{i, n}.contains(position) ? 1 : 0;
+      EXPECT_EQ(owners, 1);
+    }
+  }
+}
+
+TEST(BuildJobs, JobSeedDependsOnSeedModelScaleAndHandOnly) {
+  const std::uint64_t s = job_seed(7, "m1", 1.25, "human");
+  EXPECT_EQ(s, job_seed(7, "m1", 1.25, "human"));
+  std::set<std::uint64_t> seeds{s, job_seed(8, "m1", 1.25, "human"), job_seed(7, "m2", 1.25, "human"),
+                                job_seed(7, "m1", 1.5, "human"), job_seed(7, "m1", 1.25, "barrett-metal"),
+                                job_seed(7, "m1h", 1.25, "uman")};
+  EXPECT_EQ(seeds.size(), 6u);
+}
+
+TEST(BuildJobs, SortOrderIsModelThenScaleThenHand) {
+  const std::vector<JobKey> keys{{"m2", 1.0, "human"}, {"m1", 1.5, "human"}, {"m1", 0.75, "human"},
+                                 {"m1", 0.75, "barrett-metal"}};
+  EXPECT_EQ(sort_jobs(keys), (std::vector<std::size_t>{3, 2, 1, 0}));
+}
+
+}  // namespace
+}  // namespace graspdb
