@@ -85,3 +85,5 @@
 #include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/model_set.hpp"
 #include "graspdb/database/object_set.hpp"
+#include "graspdb/database/records.hpp"
+#include "graspdb/database/sqlite_store.hpp"
