@@ -101,4 +101,19 @@ inline std::vector<ScaledModel> scaled_models(const TriMesh& mesh,
   return clones;
 }
 
+/// The mesh of a database model at `scale`: the file mesh scaled by `rescale` (the model's
+/// graspable-size factor, `original_model_grasping_rescale`) about its centre of mass, then
+/// by `scale` about the centre of mass of that graspable-size mesh. The one canonical
+/// construction: the builder plans on it and the database planner loads it, so stored grasps
+/// and the planner's mesh agree bit for bit. Agrees with `graspable_rescale(file_mesh).mesh` for
+/// the rescale factor it found (scale 1 is applied too, like `scaled_models`, whose clones of
+/// that mesh it reproduces exactly).
+/// Throws as `scaled_about` and `mass_properties`.
+inline TriMesh scaled_model_mesh(const TriMesh& file_mesh, double rescale, double scale) {
+  TriMesh graspable =
+      rescale == 1.0 ? file_mesh
+                     : scaled_about(file_mesh, rescale, mass_properties(file_mesh).center_of_mass);
+  return scaled_about(graspable, scale, mass_properties(graspable).center_of_mass);
+}
+
 }  // namespace graspdb
