@@ -87,3 +87,4 @@
 #include "graspdb/database/object_set.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
+#include "graspdb/database/store_grasp_source.hpp"
