@@ -82,7 +82,9 @@
 // database
 #include "graspdb/database/build_jobs.hpp"
 #include "graspdb/database/cla.hpp"
+#include "graspdb/database/compare.hpp"
 #include "graspdb/database/graspable_size.hpp"
+#include "graspdb/database/merge.hpp"
 #include "graspdb/database/model_set.hpp"
 #include "graspdb/database/object_set.hpp"
 #include "graspdb/database/records.hpp"

@@ -1,0 +1,163 @@
+// Specification of merge_stores and the content comparison: shard stores merged equal one
+// store with every row (up to ids), conflicting rows are refused with nothing written, and
+// merging again changes nothing.
+
+#include "graspdb/database/merge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "graspdb/database/compare.hpp"
+#include "store_support.hpp"
+
+namespace graspdb {
+namespace {
+
+using test::TempDir;
+
+// A deterministic "build" over 3 models x 2 scales x 2 hands: every row is a function of
+// names only. Only jobs with index % shards == shard - 1 are completed (shard 0: all);
+// `reverse` inserts the models in the opposite order, so the ids differ between stores.
+void build(SqliteStore& store, int shard, int shards, bool reverse = false) {
+  std::vector<std::string> names{"m1", "m2", "m3"};
+  if (reverse) std::reverse(names.begin(), names.end());
+  store.set_meta("model_root", "/models");
+  const auto source = store.ensure_grasp_source("EIGENGRASPS", "planner");
+  const auto zernike = store.ensure_distance_function("ZERNIKE", "L2");
+  std::vector<std::pair<std::string, std::int64_t>> jobs;
+  for (const std::string& hand : {std::string("human"), std::string("barrett-rubber")}) store.ensure_hand(hand);
+  for (const std::string& name : names) {
+    std::uint64_t state = std::hash<std::string>{}(name) & 0xFFFF;
+    const auto id = store.insert_original_model(test::random_model(state, name, {"mug"}));
+    for (double scale : {0.75, 1.5}) {
+      const auto sid = store.insert_scaled_model({0, id, name + "_" + test::numbered("", static_cast<long long>(scale * 100)), scale, 0.05 * scale});
+      for (const std::string hand : {"barrett-rubber", "human"}) {
+        const auto jid = store.insert_job({0, sid, *store.hand_id(hand), JobStatus::pending, state, 0, 0, 0});
+        jobs.emplace_back(name + "/" + test::numbered("", static_cast<long long>(scale * 100)) + "/" + hand, jid);
+      }
+    }
+  }
+  std::sort(jobs.begin(), jobs.end());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (shard != 0 && static_cast<int>(i % static_cast<std::size_t>(shards)) != shard - 1) continue;
+    std::uint64_t state = std::hash<std::string>{}(jobs[i].first);
+    const std::string hand = jobs[i].first.substr(jobs[i].first.rfind('/') + 1);
+    std::vector<GraspRecord> grasps;
+    for (int g = 0; g < 3; ++g) grasps.push_back({0, 0, 0, source, test::random_grasp(state, hand, 3)});
+    store.complete_job(jobs[i].second, 1.0 + static_cast<double>(i), 100, grasps);
+  }
+  // Neighbours need all models: add them after.
+  for (const std::string& name : names) {
+    std::vector<NeighbourRecord> ns;
+    for (const std::string& other : names) {
+      if (other != name) ns.push_back({0, 0, store.original_model(other)->id, 0, name < other ? 1.0 : 2.0});
+    }
+    store.replace_neighbours(store.original_model(name)->id, zernike, ns);
+  }
+}
+
+TEST(Merge, ShardsMergedEqualOneStoreWithAllRows) {
+  TempDir dir("merge");
+  SqliteStore whole = SqliteStore::open(dir / "whole.sqlite", OpenMode::create);
+  build(whole, 0, 1);
+  {
+    SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+    build(a, 1, 2);
+    SqliteStore b = SqliteStore::open(dir / "b.sqlite", OpenMode::create);
+    build(b, 2, 2, true);
+    EXPECT_FALSE(database_content_equal(a, whole));
+    EXPECT_EQ(a.counts().jobs_pending, 6);
+  }
+  SqliteStore merged = SqliteStore::open(dir / "merged.sqlite", OpenMode::create);
+  const std::vector<std::filesystem::path> inputs{dir / "a.sqlite", dir / "b.sqlite"};
+  const MergeReport report = merge_stores(inputs, merged);
+  EXPECT_EQ(report.inputs, 2u);
+  EXPECT_EQ(report.counts.jobs_done, 12);
+  EXPECT_EQ(report.counts.jobs_pending, 0);
+  EXPECT_EQ(report.counts.grasps, 36);
+  const std::string difference = content_difference(read_content(merged), read_content(whole));
+  EXPECT_TRUE(difference.empty()) << difference;
+  // Ids are renumbered by names: the first model is m1 whatever the inputs' order.
+  EXPECT_EQ(merged.original_models().front().name, "m1");
+  EXPECT_EQ(merged.original_models().front().id, 1);
+}
+
+TEST(Merge, MergingAgainIsIdempotent) {
+  TempDir dir("merge");
+  {
+    SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+    build(a, 1, 2);
+    SqliteStore b = SqliteStore::open(dir / "b.sqlite", OpenMode::create);
+    build(b, 2, 2);
+  }
+  SqliteStore merged = SqliteStore::open(dir / "merged.sqlite", OpenMode::create);
+  const std::vector<std::filesystem::path> inputs{dir / "a.sqlite", dir / "b.sqlite"};
+  merge_stores(inputs, merged);
+  const StoreContent once = read_content(merged);
+  const auto ids_once = merged.all_grasps();
+  merge_stores(inputs, merged);
+  const std::vector<std::filesystem::path> one{dir / "a.sqlite"};
+  merge_stores(one, merged);
+  EXPECT_TRUE(content_difference(read_content(merged), once, {true, {}}).empty());
+  EXPECT_TRUE(merged.all_grasps() == ids_once);   // same ids too
+}
+
+TEST(Merge, ConflictingRowsAreRefusedNamingBothFilesAndNothingIsWritten) {
+  TempDir dir("merge");
+  {
+    SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+    build(a, 1, 2);
+    SqliteStore b = SqliteStore::open(dir / "b.sqlite", OpenMode::create);
+    build(b, 2, 2);
+    SqliteStore c = SqliteStore::open(dir / "c.sqlite", OpenMode::create);
+    build(c, 1, 2);
+    // The same model with another rescale.
+    c.connection().execute("UPDATE original_model SET original_model_grasping_rescale = 2 WHERE original_model_name = 'm2'");
+    SqliteStore d = SqliteStore::open(dir / "d.sqlite", OpenMode::create);
+    build(d, 1, 2);
+    // A job done in both with other grasps.
+    d.connection().execute("UPDATE grasp SET grasp_epsilon_quality = 0.5 WHERE grasp_id = 1");
+  }
+  SqliteStore merged = SqliteStore::open(dir / "merged.sqlite", OpenMode::create);
+  const std::vector<std::filesystem::path> good{dir / "b.sqlite"};
+  merge_stores(good, merged);
+  const StoreContent before = read_content(merged);
+  for (const char* bad : {"c.sqlite", "d.sqlite"}) {
+    const std::vector<std::filesystem::path> inputs{dir / "a.sqlite", dir / bad};
+    try {
+      merge_stores(inputs, merged);
+      ADD_FAILURE() << bad << " merged";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("conflicting rows"), std::string::npos) << what;
+      EXPECT_NE(what.find((dir / bad).string()), std::string::npos) << what;
+      // ... and the file the row came from first (the output's own rows come first).
+      EXPECT_TRUE(what.find("in " + (dir / "a.sqlite").string()) != std::string::npos ||
+                  what.find("in " + (dir / "merged.sqlite").string()) != std::string::npos)
+          << what;
+    }
+    EXPECT_TRUE(content_difference(read_content(merged), before, {true, {}}).empty());
+  }
+}
+
+TEST(Compare, FindsTheFirstDifferenceByNames) {
+  TempDir dir("merge");
+  SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+  build(a, 0, 1);
+  SqliteStore b = SqliteStore::open(dir / "b.sqlite", OpenMode::create);
+  build(b, 0, 1, true);
+  EXPECT_TRUE(database_content_equal(a, b));   // other ids, same content
+  b.connection().execute("UPDATE grasp SET grasp_energy = grasp_energy + 1 WHERE grasp_id = 5");
+  EXPECT_NE(content_difference(read_content(a), read_content(b)).find("grasp "), std::string::npos);
+  EXPECT_FALSE(database_content_equal(a, b));
+  a.set_meta("x", "1");
+  CompareOptions options;
+  options.ignore_meta = {"x"};
+  EXPECT_NE(content_difference(read_content(a), read_content(a), options), "x");
+}
+
+}  // namespace
+}  // namespace graspdb
