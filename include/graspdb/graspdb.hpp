@@ -81,6 +81,7 @@
 #include "graspdb/planner/grasp_source.hpp"
 // database
 #include "graspdb/database/build_jobs.hpp"
+#include "graspdb/database/cgdb_text.hpp"
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/compare.hpp"
 #include "graspdb/database/graspable_size.hpp"

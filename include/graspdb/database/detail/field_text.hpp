@@ -103,7 +103,6 @@ inline void append_shifted(std::string& out, double value, int shift) {
 /// Parses all of `text` as a decimal number and returns it times 10^`shift`, rounded once
 /// (the exponent is shifted in the text before the conversion, so no second rounding).
 inline std::optional<double> parse_shifted(std::string_view text, int shift) {
-  if (!parse_double(text)) return std::nullopt;
   if (shift == 0) return parse_double(text);
   std::string_view mantissa = text;
   long long exponent = 0;
@@ -112,13 +111,16 @@ inline std::optional<double> parse_shifted(std::string_view text, int shift) {
     mantissa = text.substr(0, e);
     std::string_view exp_text = text.substr(e + 1);
     if (!exp_text.empty() && exp_text.front() == '+') exp_text.remove_prefix(1);
+    if (exp_text.empty() || exp_text.size() > 6) return std::nullopt;
     const auto [ptr, ec] =
         std::from_chars(exp_text.data(), exp_text.data() + exp_text.size(), exponent);
     if (ec != std::errc() || ptr != exp_text.data() + exp_text.size()) return std::nullopt;
   }
-  // inf/nan spellings carry no exponent to shift.
+  // The mantissa alone must be a number (the whole text may exceed a double's range: the
+  // millimetre text of a huge length in metres). inf and nan carry no exponent to shift.
   const std::optional<double> plain = parse_double(mantissa);
-  if (!plain || !std::isfinite(*plain)) return parse_double(text);
+  if (!plain) return std::nullopt;
+  if (!std::isfinite(*plain)) return e == std::string_view::npos ? plain : std::nullopt;
   std::string shifted(mantissa);
   shifted += 'e';
   shifted += std::to_string(exponent + shift);
