@@ -17,6 +17,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
+#include "graspdb/geometry/trimesh.hpp"
 #include "graspdb/planner/grasp.hpp"
 #include "graspdb/shape/zernike.hpp"
 
@@ -64,6 +65,15 @@ concept GraspSource = requires(const Source& source, std::int64_t scaled_model_i
   { source.grasps(scaled_model_id, hand) } -> std::convertible_to<std::vector<Grasp>>;
 };
 
+/// A `GraspSource` that can also give the geometry of a scaled model, in the frame its grasps
+/// are stored in (m): what the database planner's ICP alignment refines against. `mesh` may
+/// throw `Error` when the geometry is unavailable (a missing file, a model added without one).
+template <class Source>
+concept GraspSourceWithGeometry = GraspSource<Source> && requires(const Source& source,
+                                                                  std::int64_t scaled_model_id) {
+  { source.mesh(scaled_model_id) } -> std::convertible_to<TriMesh>;
+};
+
 /// A `GraspSource` over plain containers: models and the grasps added for them.
 class InMemoryGraspSource {
  public:
@@ -88,6 +98,15 @@ class InMemoryGraspSource {
     grasps_[{scaled_model_id, grasp.hand}].push_back(std::move(grasp));
   }
 
+  /// Gives the scaled model `scaled_model_id` (added before) its mesh, for `mesh()`.
+  void add_mesh(std::int64_t scaled_model_id, TriMesh mesh) {
+    if (!scaled_ids_.count(scaled_model_id)) {
+      throw Error("InMemoryGraspSource", "scaled model " + std::to_string(scaled_model_id),
+                  "not a scaled version of any model added");
+    }
+    meshes_[scaled_model_id] = std::move(mesh);
+  }
+
   std::span<const SourceModel> models() const noexcept { return models_; }
 
   std::vector<Grasp> grasps(std::int64_t scaled_model_id, const std::string& hand) const {
@@ -95,12 +114,23 @@ class InMemoryGraspSource {
     return it == grasps_.end() ? std::vector<Grasp>{} : it->second;
   }
 
+  /// The mesh given by `add_mesh`; throws `Error` when there is none.
+  TriMesh mesh(std::int64_t scaled_model_id) const {
+    const auto it = meshes_.find(scaled_model_id);
+    if (it == meshes_.end()) {
+      throw Error("InMemoryGraspSource", "scaled model " + std::to_string(scaled_model_id), "has no mesh");
+    }
+    return it->second;
+  }
+
  private:
   std::vector<SourceModel> models_;
   std::map<std::int64_t, std::int64_t> scaled_ids_;
   std::map<std::pair<std::int64_t, std::string>, std::vector<Grasp>> grasps_;
+  std::map<std::int64_t, TriMesh> meshes_;
 };
 
 static_assert(GraspSource<InMemoryGraspSource>);
+static_assert(GraspSourceWithGeometry<InMemoryGraspSource>);
 
 }  // namespace graspdb
