@@ -68,7 +68,9 @@
 #include "graspdb/hand/scratch.hpp"
 #include "graspdb/hand/spec.hpp"
 // shape
+#include "graspdb/shape/alignment.hpp"
 #include "graspdb/shape/geometric_moments.hpp"
+#include "graspdb/shape/icp.hpp"
 #include "graspdb/shape/shape_index.hpp"
 #include "graspdb/shape/voxel_grid.hpp"
 #include "graspdb/shape/voxelizer.hpp"
@@ -78,7 +80,10 @@
 #include "graspdb/planner/annealing.hpp"
 #include "graspdb/planner/annealing_neighbour.hpp"
 #include "graspdb/planner/annealing_schedule.hpp"
+#include "graspdb/planner/database_planner.hpp"
 #include "graspdb/planner/grasp_source.hpp"
+#include "graspdb/planner/neighbour_policy.hpp"
+#include "graspdb/planner/scale_selection.hpp"
 // database
 #include "graspdb/database/build_jobs.hpp"
 #include "graspdb/database/cgdb_text.hpp"
