@@ -17,5 +17,6 @@ int run_grasp(const Words& words);
 int run_eigengrasp(const Words& words);
 int run_generate(const Words& words);
 int run_descriptor(const Words& words);
+int run_build(const Words& words);
 
 }  // namespace graspdb::cli

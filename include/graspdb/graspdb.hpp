@@ -86,6 +86,7 @@
 #include "graspdb/planner/scale_selection.hpp"
 // database
 #include "graspdb/database/build_jobs.hpp"
+#include "graspdb/database/builder.hpp"
 #include "graspdb/database/cgdb_text.hpp"
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/compare.hpp"
