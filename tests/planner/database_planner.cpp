@@ -219,6 +219,23 @@ TEST_F(SmallSource, TheCapTakesGraspsAlternatelyFromTheSelectedVersions) {
   }
 }
 
+TEST_F(SmallSource, MaxResultsKeepsTheBestWithTheirVolumes) {
+  DatabasePlannerOptions o;
+  o.k = 2;
+  const auto all = plan_from_database(*hand_, *box_, *source_, query_of(*box_), ByZernike{}, o);
+  ASSERT_GT(all.grasps.size(), 3u);
+  for (const TransferredGrasp& g : all.grasps) EXPECT_GT(g.grasp.volume, 0.0);
+  o.max_results = 3;
+  o.volume = false;
+  const auto best = plan_from_database(*hand_, *box_, *source_, query_of(*box_), ByZernike{}, o);
+  ASSERT_EQ(best.grasps.size(), 3u);
+  EXPECT_EQ(best.kept, all.kept);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(best.grasps[i].grasp.epsilon, all.grasps[i].grasp.epsilon);
+    EXPECT_EQ(best.grasps[i].grasp.volume, 0.0);
+  }
+}
+
 TEST_F(SmallSource, ClassNeighboursAndTheExclusionList) {
   DatabasePlannerOptions o;
   o.k = 5;

@@ -92,6 +92,12 @@ struct DatabasePlannerOptions {
   /// The farthest the hand then approaches (m) beyond the distance it backed off; 0: the
   /// model's maximum radius.
   double approach_margin = 0.0;
+  /// Return at most this many grasps, the best by epsilon (0: every grasp kept).
+  int max_results = 0;
+  /// Compute the volume quality of the grasps returned (a Qhull hull each: about 7 ms, ten
+  /// times the rest of a transfer, so it is done after ranking, for the returned grasps only);
+  /// false leaves it 0 (the experiment ranks by epsilon alone).
+  bool volume = true;
   IcpOptions icp;
   HandMotionOptions motion;
   AutograspOptions autograsp;
@@ -122,15 +128,16 @@ struct TransferredGrasp {
 
 /// The grasps found and the run's statistics.
 struct DatabasePlanResult {
-  /// Kept grasps, epsilon descending (ties in transfer order).
+  /// Kept grasps, epsilon descending (ties in transfer order), at most `max_results`.
   std::vector<TransferredGrasp> grasps;
   /// The neighbours used, in the policy's order.
   std::vector<Neighbour> neighbours;
-  /// Pre-grasps transferred (tried) and kept.
+  /// Pre-grasps transferred (tried), and how many gave a grasp above tau (before `max_results`).
   int transfers = 0;
   int kept = 0;
   /// Wall time of the whole call, of neighbour selection plus alignment plus reading the
-  /// grasps (calling thread), and the summed wall time of the transfers (all workers) (s).
+  /// grasps (calling thread), and the summed wall time of the transfers and volumes on all
+  /// workers (s).
   double seconds = 0.0;
   double preparation_seconds = 0.0;
   double transfer_seconds = 0.0;
@@ -155,8 +162,8 @@ inline void check_database_options(const DatabasePlannerOptions& o) {
   if (o.k < 1) throw Error("DatabasePlannerOptions", "k", "must be at least 1");
   if (o.threads < 1) throw Error("DatabasePlannerOptions", "threads", "must be at least 1");
   if (!std::isfinite(o.tau)) throw Error("DatabasePlannerOptions", "tau", "must be finite");
-  if (o.max_grasps_per_neighbour < 0) {
-    throw Error("DatabasePlannerOptions", "max_grasps_per_neighbour", "must be non-negative");
+  if (o.max_grasps_per_neighbour < 0 || o.max_results < 0) {
+    throw Error("DatabasePlannerOptions", "max_grasps_per_neighbour/max_results", "must be non-negative");
   }
   if (!(std::isfinite(o.back_off_distance) && o.back_off_distance >= 0.0) ||
       !(std::isfinite(o.approach_margin) && o.approach_margin >= 0.0)) {
@@ -209,7 +216,7 @@ std::optional<TransferredGrasp> transfer_grasp(const Hand<H>& hand, const Object
   const auto approached = approach_until_contact(hand, opened.state, object, backed + margin, scratch, options.motion);
   if (approached.started_in_collision || !approached.contact) return std::nullopt;
   const auto closed = autograsp(hand, approached.state, object, scratch, options.autograsp);
-  const GraspQuality q = hand_grasp_quality(hand, object, closed.contacts, scratch, VolumePolicy::if_form_closure);
+  const GraspQuality q = hand_grasp_quality(hand, object, closed.contacts, scratch, VolumePolicy::skip);
   if (!q.form_closure || !(q.epsilon > options.tau)) return std::nullopt;
 
   TransferredGrasp out;
@@ -334,22 +341,25 @@ DatabasePlanResult plan_from_database(const Hand<H>& hand, const Object& object,
 
   result.transfers = static_cast<int>(tasks.size());
   std::vector<std::optional<TransferredGrasp>> slots(tasks.size());
-  std::atomic<std::size_t> next{0};
   std::vector<double> busy(static_cast<std::size_t>(options.threads), 0.0);
-  const auto work = [&](std::size_t worker) {
-    HandScratch<H> scratch;
-    const auto t0 = Clock::now();
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
-      slots[i] = detail::transfer_grasp(hand, object, tasks[i], options, scratch);
-    }
-    busy[worker] = since(t0);
+  // Runs job(i, scratch) for i in [0, n) on the workers, each with its own scratch.
+  const auto parallel = [&](std::size_t n, auto&& job) {
+    std::atomic<std::size_t> next{0};
+    const auto work = [&](std::size_t worker) {
+      HandScratch<H> scratch;
+      const auto t0 = Clock::now();
+      for (std::size_t i = next++; i < n; i = next++) job(i, scratch);
+      busy[worker] += since(t0);
+    };
+    const int workers = std::max(1, std::min<int>(options.threads, static_cast<int>(n)));
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work, static_cast<std::size_t>(w));
+    work(0);
+    for (std::thread& t : pool) t.join();
   };
-  const int workers = std::max(1, std::min<int>(options.threads, static_cast<int>(tasks.size())));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, static_cast<std::size_t>(w));
-  work(0);
-  for (std::thread& t : pool) t.join();
-  for (const double b : busy) result.transfer_seconds += b;
+  parallel(tasks.size(), [&](std::size_t i, HandScratch<H>& scratch) {
+    slots[i] = detail::transfer_grasp(hand, object, tasks[i], options, scratch);
+  });
 
   for (std::size_t i = 0; i < slots.size(); ++i) {
     if (!slots[i]) continue;
@@ -360,9 +370,19 @@ DatabasePlanResult plan_from_database(const Hand<H>& hand, const Object& object,
     g.neighbour_rank = n.rank;
     result.grasps.push_back(std::move(g));
   }
+  result.kept = static_cast<int>(result.grasps.size());
   std::stable_sort(result.grasps.begin(), result.grasps.end(),
                    [](const TransferredGrasp& a, const TransferredGrasp& b) { return a.grasp.epsilon > b.grasp.epsilon; });
-  result.kept = static_cast<int>(result.grasps.size());
+  if (options.max_results > 0 && result.grasps.size() > static_cast<std::size_t>(options.max_results)) {
+    result.grasps.resize(static_cast<std::size_t>(options.max_results));
+  }
+  if (options.volume) {
+    parallel(result.grasps.size(), [&](std::size_t i, HandScratch<H>& scratch) {
+      Grasp& g = result.grasps[i].grasp;
+      g.volume = hand_grasp_quality(hand, object, g.contacts, scratch, VolumePolicy::if_form_closure).volume;
+    });
+  }
+  for (const double b : busy) result.transfer_seconds += b;
   result.seconds = since(start_time);
   return result;
 }
