@@ -17,6 +17,10 @@ int run_grasp(const Words& words);
 int run_eigengrasp(const Words& words);
 int run_generate(const Words& words);
 int run_descriptor(const Words& words);
+int run_stats(const Words& words);
+int run_export(const Words& words);
+int run_import(const Words& words);
+int run_merge(const Words& words);
 int run_build(const Words& words);
 
 }  // namespace graspdb::cli

@@ -38,6 +38,10 @@ constexpr Subcommand subcommands[] = {
     {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
     {"descriptor", "descriptor MESH [--resolution N] [--order N] [--json]",
      graspdb::cli::run_descriptor},
+    {"stats", "stats --db FILE [--json]", graspdb::cli::run_stats},
+    {"export", "export --db FILE --out DIR [--json]", graspdb::cli::run_export},
+    {"import", "import DIR --db FILE [--json]", graspdb::cli::run_import},
+    {"merge", "merge SHARD... --db FILE [--json]", graspdb::cli::run_merge},
     {"build",
      "build --models DIR --db FILE [--hands H1,H2,...] [--scales 0.75,1,1.25,1.5] [--grasps 15] "
      "[--time-limit S] [--threads N] [--seed N] [--shard I/N] [--json]",

@@ -160,3 +160,38 @@ graspdb_cli_test(eigengrasp_bad_scale 2 ARGS eigengrasp ${data}/sphere.off --han
 graspdb_cli_test(eigengrasp_unknown_flag 2 ARGS eigengrasp ${data}/sphere.off --hand human --polish
   STDERR "unknown option --polish")
 graspdb_cli_test(eigengrasp_no_mesh 2 ARGS eigengrasp --hand human STDERR "missing MESH")
+
+# graspdb import / stats / export / merge over the checked-in CGDB text dump (tests/data/cgdb:
+# 2 models x 2 scales x 2 hands, 14 grasps, 7 jobs done and 1 pending; 39 rows in all).
+set(cgdb ${PROJECT_SOURCE_DIR}/tests/data/cgdb)
+set(store ${CMAKE_CURRENT_BINARY_DIR}/store)
+add_test(NAME cli.store_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${store}.sqlite ${store}-merged.sqlite
+         ${store}.sqlite-wal ${store}.sqlite-shm ${store}-merged.sqlite-wal ${store}-merged.sqlite-shm ${store}-text)
+set_tests_properties(cli.store_clean PROPERTIES LABELS cli FIXTURES_SETUP cli_store_clean)
+graspdb_cli_test(import_dump 0 ARGS import ${cgdb} --db ${store}.sqlite --json STDOUT "\"rows\":39")
+set_tests_properties(cli.import_dump PROPERTIES FIXTURES_REQUIRED cli_store_clean FIXTURES_SETUP cli_store)
+graspdb_cli_test(stats_json 0 ARGS stats --db ${store}.sqlite --json
+  STDOUT "\"original_models\":2,\"scaled_models\":4,\"hands\":\\[\"barrett-rubber\",\"human\"\\],\"grasps\":14,\"grasps_per_hand\":{\"barrett-rubber\":8,\"human\":6},\"jobs_done\":7,\"jobs_pending\":1,\"job_seconds\":[0-9.]+}")
+graspdb_cli_test(stats_table 0 ARGS stats --db ${store}.sqlite STDOUT "grasps \\(total\\) +14.*7 done, 1 pending")
+graspdb_cli_test(import_into_filled_store 1 ARGS import ${cgdb} --db ${store}.sqlite STDERR "needs an empty store")
+graspdb_cli_test(export_dump 0 ARGS export --db ${store}.sqlite --out ${store}-text --json
+  STDOUT "\"rows\":39,\"tables\":{\"hand\":2,")
+graspdb_cli_test(merge_dump 0 ARGS merge ${store}.sqlite ${store}.sqlite --db ${store}-merged.sqlite --json
+  STDOUT "\"inputs\":2,\"original_models\":2,.*\"grasps\":14,")
+set_tests_properties(cli.stats_json cli.stats_table cli.import_into_filled_store cli.export_dump
+  cli.merge_dump PROPERTIES FIXTURES_REQUIRED cli_store)
+set_tests_properties(cli.export_dump PROPERTIES FIXTURES_SETUP cli_store_text)
+# Export of the imported dump reproduces the checked-in files byte for byte.
+foreach(table grasp original_model scaled_model build_job neighbor alignment hand)
+  add_test(NAME cli.export_reproduces_${table}
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${store}-text/${table}.txt ${cgdb}/${table}.txt)
+  set_tests_properties(cli.export_reproduces_${table} PROPERTIES LABELS cli FIXTURES_REQUIRED cli_store_text)
+endforeach()
+graspdb_cli_test(stats_missing_db 1 ARGS stats --db ${store}-absent.sqlite STDERR "absent.sqlite: no such file")
+graspdb_cli_test(stats_not_sqlite 1 ARGS stats --db ${cgdb}/hand.txt STDERR "hand.txt: not an SQLite database")
+graspdb_cli_test(stats_no_db 2 ARGS stats STDERR "missing --db")
+graspdb_cli_test(import_missing_dir 1 ARGS import ${cgdb}-absent --db ${store}-never.sqlite STDERR "no such directory")
+graspdb_cli_test(import_no_db 2 ARGS import ${cgdb} STDERR "missing --db")
+graspdb_cli_test(export_no_out 2 ARGS export --db ${store}.sqlite STDERR "missing --out")
+graspdb_cli_test(merge_no_shard 2 ARGS merge --db ${store}-never.sqlite STDERR "missing SHARD")
+graspdb_cli_test(merge_bad_shard 1 ARGS merge ${cgdb}/grasp.txt --db ${store}-never.sqlite STDERR "grasp.txt: not an SQLite database")

@@ -1,0 +1,154 @@
+// The database subcommands over a store file:
+//   graspdb stats --db FILE [--json]          the paper's Table I and the build's progress
+//   graspdb export --db FILE --out DIR        CGDB flat text (millimetres, w x y z)
+//   graspdb import DIR --db FILE              CGDB flat text into a new (empty) store
+//   graspdb merge SHARD... --db FILE          combine shard stores, refusing conflicting rows
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+#include "graspdb/core/error.hpp"
+#include "graspdb/database/cgdb_text.hpp"
+#include "graspdb/database/merge.hpp"
+#include "graspdb/database/sqlite_store.hpp"
+
+namespace graspdb::cli {
+
+namespace {
+
+std::filesystem::path db_argument(const Arguments& args) {
+  const auto db = args.value("--db");
+  if (!db) throw UsageError("missing --db FILE");
+  return *db;
+}
+
+void print_counts(const SqliteStore::Counts& c, const std::string& file) {
+  std::printf("%s\n", file.c_str());
+  std::printf("  %-24s %lld\n", "original models", static_cast<long long>(c.original_models));
+  std::printf("  %-24s %lld\n", "scaled models", static_cast<long long>(c.scaled_models));
+  std::printf("  %-24s %lld\n", "hands", static_cast<long long>(c.hands));
+  for (const auto& [hand, n] : c.grasps_per_hand) {
+    std::printf("    grasps %-17s %lld\n", hand.c_str(), static_cast<long long>(n));
+  }
+  std::printf("  %-24s %lld\n", "grasps (total)", static_cast<long long>(c.grasps));
+  std::printf("  %-24s %lld done, %lld pending\n", "jobs", static_cast<long long>(c.jobs_done),
+              static_cast<long long>(c.jobs_pending));
+  std::printf("  %-24s %.1f s (%.2f h)\n", "time spent", c.job_seconds, c.job_seconds / 3600.0);
+}
+
+void counts_json(JsonWriter& json, const SqliteStore::Counts& c) {
+  json.field("original_models", c.original_models).field("scaled_models", c.scaled_models);
+  json.key("hands").begin_array();
+  for (const auto& entry : c.grasps_per_hand) json.value(entry.first);
+  json.end_array();
+  json.field("grasps", c.grasps);
+  json.key("grasps_per_hand").begin_object();
+  for (const auto& [hand, n] : c.grasps_per_hand) json.field(hand, n);
+  json.end_object();
+  json.field("jobs_done", c.jobs_done).field("jobs_pending", c.jobs_pending);
+  json.field("job_seconds", c.job_seconds);
+}
+
+}  // namespace
+
+int run_stats(const Words& words) {
+  const Arguments args(words, {"--db"}, {});
+  args.expect_positionals(0);
+  const std::filesystem::path db = db_argument(args);
+  const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
+  const SqliteStore::Counts c = store.counts();
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("db", db.string());
+    counts_json(json, c);
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    print_counts(c, db.string());
+  }
+  return 0;
+}
+
+int run_export(const Words& words) {
+  const Arguments args(words, {"--db", "--out"}, {});
+  args.expect_positionals(0);
+  const std::filesystem::path db = db_argument(args);
+  const auto out = args.value("--out");
+  if (!out) throw UsageError("missing --out DIR");
+  const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
+  const CgdbTextReport report = export_cgdb_text(store, *out);
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("db", db.string()).field("out", *out).field("rows", report.total());
+    json.key("tables").begin_object();
+    for (const auto& [table, n] : report.rows) json.field(table, n);
+    json.end_object();
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("exported %zu rows of %s to %s (CGDB text, millimetres)\n", report.total(),
+                db.string().c_str(), out->c_str());
+    for (const auto& [table, n] : report.rows) std::printf("  %-20s %zu\n", table.c_str(), n);
+  }
+  return 0;
+}
+
+int run_import(const Words& words) {
+  const Arguments args(words, {"--db"}, {});
+  args.expect_positionals(1);
+  const std::filesystem::path dir = args.positional(0, "DIR");
+  const std::filesystem::path db = db_argument(args);
+  if (!std::filesystem::is_directory(dir)) throw Error(dir.string(), "", "no such directory");
+  SqliteStore store = SqliteStore::open(db, OpenMode::create);
+  const CgdbTextReport report = import_cgdb_text(dir, store);
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("db", db.string()).field("rows", report.total());
+    json.key("tables").begin_object();
+    for (const auto& [table, n] : report.rows) json.field(table, n);
+    json.end_object();
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("imported %zu rows from %s into %s\n", report.total(), dir.string().c_str(),
+                db.string().c_str());
+  }
+  return 0;
+}
+
+int run_merge(const Words& words) {
+  const Arguments args(words, {"--db"}, {});
+  const std::filesystem::path db = db_argument(args);
+  if (args.positionals().empty()) throw UsageError("missing SHARD");
+  std::vector<std::filesystem::path> shards;
+  for (const std::string& s : args.positionals()) {
+    // Opened read-only first, so a bad shard is reported before --db is created.
+    SqliteStore::open(s, OpenMode::read_only);
+    shards.emplace_back(s);
+  }
+  SqliteStore store = SqliteStore::open(db, OpenMode::create);
+  const MergeReport report = merge_stores(shards, store);
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("db", db.string()).field("inputs", report.inputs);
+    counts_json(json, report.counts);
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("merged %zu shard(s) into ", report.inputs);
+    print_counts(report.counts, db.string());
+  }
+  return 0;
+}
+
+}  // namespace graspdb::cli
