@@ -22,3 +22,6 @@ graspdb_add_executable(pipeline_eigengrasp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/
 target_compile_definitions(pipeline_eigengrasp PRIVATE
   GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
   GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
+graspdb_add_executable(pipeline_database_planner ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/database_planner.cpp)
+target_compile_definitions(pipeline_database_planner PRIVATE
+  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
