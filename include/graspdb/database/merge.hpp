@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <ranges>
 #include <span>
 #include <string>
 #include <tuple>
@@ -139,7 +138,8 @@ inline void write_content(SqliteStore& store, const StoreContent& content) {
   std::map<std::string, std::int64_t> models, hands, sources, functions, methods;
   std::map<StoreContent::ScaledKey, std::int64_t> scaled;
   std::int64_t next = 1;
-  for (OriginalModelRecord m : content.models | std::views::values) {
+  for (const auto& entry : content.models) {
+    OriginalModelRecord m = entry.second;
     m.id = next++;
     models[m.name] = store.insert_original_model(m);
   }
