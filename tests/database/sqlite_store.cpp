@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <string>
@@ -293,6 +296,63 @@ TEST(SqliteStore, AReaderSeesWhatAWriterCommitted) {
   }
   EXPECT_EQ(reader.hands().size(), 2u);
   EXPECT_THROW(reader.ensure_hand("x"), Error);   // read-only
+}
+
+// Runs `body` in a child process that then kills itself with SIGKILL (no destructor, no
+// close, no checkpoint), and waits for it.
+template <class Body>
+void in_killed_child(Body body) {
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    body();
+    raise(SIGKILL);
+    _exit(3);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_EQ(WTERMSIG(status), SIGKILL);
+}
+
+TEST(SqliteStore, AProcessKilledMidJobLosesOnlyTheUncommittedJob) {
+  TempDir dir("store");
+  const auto file = dir / "db.sqlite";
+  std::uint64_t state = 10;
+  std::int64_t first = 0, second = 0, hand = 0, source = 0;
+  {
+    SqliteStore store = SqliteStore::open(file, OpenMode::create);
+    const auto a = store.insert_original_model(test::random_model(state, "a", {}));
+    const auto s = store.insert_scaled_model({0, a, "s", 1.0, 0.05});
+    const auto t = store.insert_scaled_model({0, a, "t", 1.5, 0.07});
+    hand = store.ensure_hand("human");
+    source = store.ensure_grasp_source("EIGENGRASPS", "");
+    first = store.insert_job({0, s, hand, JobStatus::pending, 1, 0, 0, 0});
+    second = store.insert_job({0, t, hand, JobStatus::pending, 2, 0, 0, 0});
+  }
+  std::vector<GraspRecord> grasps;
+  for (int i = 0; i < 15; ++i) grasps.push_back({0, 0, 0, source, test::random_grasp(state, "human")});
+  // The first job commits, then the process dies with the second one's transaction open.
+  in_killed_child([&] {
+    SqliteStore store = SqliteStore::open(file, OpenMode::read_write);
+    store.complete_job(first, 2.0, 10, grasps);
+    auto t = store.transaction();
+    store.complete_job(second, 3.0, 10, grasps);
+    raise(SIGKILL);
+  });
+  SqliteStore store = SqliteStore::open(file, OpenMode::read_write);
+  const auto jobs = store.jobs();
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(jobs[0].status, JobStatus::done);
+  EXPECT_EQ(jobs[1].status, JobStatus::pending);
+  EXPECT_EQ(store.counts().grasps, 15);
+  const auto stored = store.grasps(jobs[0].scaled_model_id, hand);
+  ASSERT_EQ(stored.size(), 15u);
+  for (std::size_t i = 0; i < stored.size(); ++i) EXPECT_TRUE(same_grasp(stored[i].grasp, grasps[i].grasp));
+  // The resumed run completes the pending job once.
+  store.complete_job(second, 3.0, 10, grasps);
+  EXPECT_EQ(store.counts().grasps, 30);
+  EXPECT_EQ(store.counts().jobs_pending, 0);
 }
 
 }  // namespace

@@ -317,8 +317,9 @@ inline void bind_grasp_columns(SqliteQuery& q, const Grasp& g) {
   q.bind(brace(normals)).bind(brace(mus)).bind(brace(links)).bind(brace(frames));
 }
 
-/// Checks the file's bytes before SQLite sees it: the SQLite header, and a size that holds
-/// every page the header counts. Returns false for a missing or empty file.
+/// Checks the file's bytes before SQLite sees it: the SQLite header, and (when no write-ahead
+/// log lies beside it) a size that holds every page the header counts. Returns false for a
+/// missing or empty file.
 inline bool check_sqlite_file(const std::filesystem::path& file) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
@@ -345,7 +346,11 @@ inline bool check_sqlite_file(const std::filesystem::path& file) {
     throw Error(file.string(), "header", "corrupt SQLite file: bad page size " +
                                              std::to_string(page_size));
   }
-  if (size % page_size != 0 || size < pages * page_size) {
+  // With a write-ahead log beside it, the file may be mid-checkpoint (page 1 already counts
+  // pages the log still holds): SQLite recovers that, so only a file alone is judged by size.
+  const std::filesystem::path wal = file.string() + "-wal";
+  const bool has_log = std::filesystem::exists(wal, ec) && std::filesystem::file_size(wal, ec) > 0;
+  if (!has_log && (size % page_size != 0 || size < pages * page_size)) {
     throw Error(file.string(), "", "truncated SQLite file: " + std::to_string(size) +
                                        " bytes, its header counts " + std::to_string(pages) +
                                        " pages of " + std::to_string(page_size) + " bytes");
