@@ -103,6 +103,6 @@ class StoreGraspSource {
   std::map<std::string, std::int64_t, std::less<>> hands_;
 };
 
-static_assert(GraspSource<StoreGraspSource>);
+static_assert(GraspSourceWithGeometry<StoreGraspSource>);
 
 }  // namespace graspdb
