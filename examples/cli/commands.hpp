@@ -22,5 +22,7 @@ int run_export(const Words& words);
 int run_import(const Words& words);
 int run_merge(const Words& words);
 int run_build(const Words& words);
+int run_plan(const Words& words);
+int run_experiment(const Words& words);
 
 }  // namespace graspdb::cli

@@ -46,6 +46,15 @@ constexpr Subcommand subcommands[] = {
      "build --models DIR --db FILE [--hands H1,H2,...] [--scales 0.75,1,1.25,1.5] [--grasps 15] "
      "[--time-limit S] [--threads N] [--seed N] [--shard I/N] [--json]",
      graspdb::cli::run_build},
+    {"plan",
+     "plan MESH --db FILE --hand H [--k 5] [--neighbours zernike|class|unordered] [--class C] "
+     "[--tau T] [--threads N] [--seed N] [--alignment pca|all|icp] [--max-grasps 15] [--scale S] "
+     "[--json]",
+     graspdb::cli::run_plan},
+    {"experiment",
+     "experiment --db FILE --hand H --out DIR [--k 5] [--models N] [--eigengrasp-seconds S] "
+     "[--ranks 15] [--seed N] [--threads N] [--alignment pca|all|icp] [--json]",
+     graspdb::cli::run_experiment},
 };
 
 void print_usage(std::FILE* stream) {
