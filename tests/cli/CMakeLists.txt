@@ -16,6 +16,9 @@ function(graspdb_cli_test name status)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 
+# graspdb plan and graspdb experiment: plan.cmake (their own database fixture).
+include(${CMAKE_CURRENT_SOURCE_DIR}/plan.cmake)
+
 # The cube of edge 2 centred at the origin: volume 8, area 24, inertia 8 (2^2 + 2^2) / 12.
 graspdb_cli_test(massprops_cube_json 0 ARGS massprops ${data}/cube.off --json
   STDOUT "\"volume\":8,\"area\":24,\"center_of_mass\":\\[0,0,0\\].*\"principal_moments\":\\[5.33333333333333[0-9]*,5.33333333333333[0-9]*,5.33333333333333[0-9]*\\],\"vertices\":8,\"triangles\":12,\"watertight\":true")
