@@ -17,7 +17,7 @@ struct PlotSeries {
   std::vector<double> y;
 };
 
-namespace detail {
+namespace svg_detail {
 
 inline std::string svg_escape(const std::string& text) {
   std::string out;
@@ -49,7 +49,7 @@ inline double tick_step(double top, int count) {
   return 10.0 * power;
 }
 
-}  // namespace detail
+}  // namespace svg_detail
 
 /// The SVG document of `series` plotted against x = 1..n (n the longest series), y from 0.
 inline std::string line_plot_svg(const std::string& title, const std::string& x_label,
@@ -65,12 +65,12 @@ inline std::string line_plot_svg(const std::string& title, const std::string& x_
     }
   }
   if (!(y_max > 0.0)) y_max = 1.0;
-  const double step = detail::tick_step(y_max, 5);
+  const double step = svg_detail::tick_step(y_max, 5);
   y_max = std::ceil(y_max / step - 1e-9) * step;
   const double plot_w = width - left - right, plot_h = height - top - bottom;
   const auto px = [&](double x) { return left + (n > 1 ? (x - 1.0) / static_cast<double>(n - 1) : 0.5) * plot_w; };
   const auto py = [&](double y) { return top + plot_h - y / y_max * plot_h; };
-  using detail::svg_number;
+  using svg_detail::svg_number;
   std::string svg;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) + "\" height=\"" +
@@ -78,7 +78,7 @@ inline std::string line_plot_svg(const std::string& title, const std::string& x_
          "\" font-family=\"sans-serif\" font-size=\"13\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"" + svg_number(left + plot_w / 2) + "\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">" +
-         detail::svg_escape(title) + "</text>\n";
+         svg_detail::svg_escape(title) + "</text>\n";
   // Grid and y ticks.
   for (double y = 0.0; y <= y_max + 1e-12; y += step) {
     svg += "<line x1=\"" + svg_number(left) + "\" y1=\"" + svg_number(py(y)) + "\" x2=\"" +
@@ -97,9 +97,9 @@ inline std::string line_plot_svg(const std::string& title, const std::string& x_
   svg += "<rect x=\"" + svg_number(left) + "\" y=\"" + svg_number(top) + "\" width=\"" + svg_number(plot_w) +
          "\" height=\"" + svg_number(plot_h) + "\" fill=\"none\" stroke=\"black\"/>\n";
   svg += "<text x=\"" + svg_number(left + plot_w / 2) + "\" y=\"" + svg_number(height - 15) +
-         "\" text-anchor=\"middle\">" + detail::svg_escape(x_label) + "</text>\n";
+         "\" text-anchor=\"middle\">" + svg_detail::svg_escape(x_label) + "</text>\n";
   svg += "<text transform=\"translate(22 " + svg_number(top + plot_h / 2) +
-         ") rotate(-90)\" text-anchor=\"middle\">" + detail::svg_escape(y_label) + "</text>\n";
+         ") rotate(-90)\" text-anchor=\"middle\">" + svg_detail::svg_escape(y_label) + "</text>\n";
   // Series and legend.
   for (std::size_t s = 0; s < series.size(); ++s) {
     const std::string colour = colours[s % (sizeof colours / sizeof colours[0])];
@@ -119,7 +119,7 @@ inline std::string line_plot_svg(const std::string& title, const std::string& x_
            svg_number(left + plot_w + 40) + "\" y2=\"" + svg_number(ly) + "\" stroke=\"" + colour +
            "\" stroke-width=\"2\"/>\n";
     svg += "<text x=\"" + svg_number(left + plot_w + 46) + "\" y=\"" + svg_number(ly + 4) + "\">" +
-           detail::svg_escape(series[s].name) + "</text>\n";
+           svg_detail::svg_escape(series[s].name) + "</text>\n";
   }
   svg += "</svg>\n";
   return svg;
