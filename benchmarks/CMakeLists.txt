@@ -25,3 +25,6 @@ target_compile_definitions(pipeline_eigengrasp PRIVATE
 graspdb_add_executable(pipeline_database_planner ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/database_planner.cpp)
 target_compile_definitions(pipeline_database_planner PRIVATE
   GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
+graspdb_add_executable(pipeline_database ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/database.cpp)
+target_compile_definitions(pipeline_database PRIVATE
+  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")

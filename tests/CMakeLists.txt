@@ -29,6 +29,13 @@ if(TARGET test_hand_custom_hand)
   target_include_directories(test_hand_custom_hand PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 endif()
 
+# The builder's crash-safety test kills a real `graspdb build` process.
+if(TARGET test_database_builder_resume AND TARGET graspdb_cli)
+  target_compile_definitions(test_database_builder_resume PRIVATE
+    GRASPDB_CLI="$<TARGET_FILE:graspdb_cli>")
+  add_dependencies(test_database_builder_resume graspdb_cli)
+endif()
+
 # The installed package, used from a separate project exactly as a user would.
 add_test(NAME downstream.find_package
          COMMAND ${CMAKE_COMMAND}

@@ -171,6 +171,7 @@ int run_build(const Words& words) {
     }
   }
 
+  check_build_options(options);  // before the database file is created
   install_stop_handlers();
   ProgressReport report(isatty(fileno(stderr)) != 0);
   BuildSummary summary;

@@ -150,15 +150,6 @@ TEST(ModelSet, DigestFollowsTheFileBytes) {
             prepare_model(models[1], database_scales, false, scratch).digest);
 }
 
-TEST(ModelSet, ScaledMeshScalesAboutTheCentreOfMass) {
-  TriMesh box = make_box(Vec3(0.1, 0.2, 0.3));
-  for (Vec3& v : box.vertices) v += Vec3(1.0, 2.0, 3.0);
-  const MassProperties before = mass_properties(box);
-  const MassProperties after = mass_properties(builder_scaled_mesh(box, 0.5, 1.5));
-  EXPECT_LT((after.center_of_mass - before.center_of_mass).norm(), 1e-12);
-  EXPECT_NEAR(after.approximate_radius, 0.75 * before.approximate_radius, 1e-12);
-}
-
 TEST(BuildJobs, ShardParsingAcceptsOnlyOneBasedIndicesUpToTheCount) {
   EXPECT_EQ(parse_shard("1/1"), (Shard{1, 1}));
   EXPECT_EQ(parse_shard("2/3"), (Shard{2, 3}));

@@ -53,6 +53,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -151,7 +152,8 @@ class BuildObserver {
   virtual void job_started(const BuildJob&, const BuildProgress&) {}
   /// After the job's grasps are committed.
   virtual void job_finished(const BuildJob&, const JobOutcome&, const BuildProgress&) {}
-  /// Polled about ten times a second while jobs run: true stops taking jobs.
+  /// Polled before the first job starts and about ten times a second while jobs run: true
+  /// stops taking jobs.
   virtual bool stop_requested() { return false; }
 };
 
@@ -182,12 +184,18 @@ inline std::string hand_list() {
   return known;
 }
 
+}  // namespace detail
+
+/// Throws `Error` for options `build_database` refuses: no hands or an unknown one (the
+/// message lists the known hands), a hand or scale listed twice, no scales or one not positive
+/// and finite, fewer than 1 grasp, a time limit not positive, negative threads or neighbours,
+/// a shard outside 1 <= I <= N, a models path that is not a directory.
 inline void check_build_options(const BuildOptions& o) {
   if (o.hands.empty()) throw Error("build options", "hands", "at least one hand is needed");
   std::set<std::string> hands;
   for (const std::string& h : o.hands) {
     if (!is_hand_name(h)) {
-      throw Error("hand '" + h + "'", "hands", "unknown hand; known hands: " + hand_list());
+      throw Error("hand '" + h + "'", "hands", "unknown hand; known hands: " + detail::hand_list());
     }
     if (!hands.insert(h).second) throw Error("hand '" + h + "'", "hands", "listed twice");
   }
@@ -204,7 +212,13 @@ inline void check_build_options(const BuildOptions& o) {
   if (o.threads < 0) throw Error("build options", "threads", "must be non-negative (0: all cores)");
   if (o.neighbours < 0) throw Error("build options", "neighbours", "must be non-negative");
   check_shard(o.shard);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(o.models, ec)) {
+    throw Error(o.models.string(), "", "the models directory does not exist or is not a directory");
+  }
 }
+
+namespace detail {
 
 /// The settings a resumed build must share with the first run, as meta key/value pairs.
 inline std::vector<std::pair<std::string, std::string>> build_settings(const BuildOptions& o) {
@@ -352,7 +366,7 @@ inline BuildSummary build_database(const BuildOptions& options, SqliteStore& sto
   const auto since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
-  detail::check_build_options(options);
+  check_build_options(options);
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -515,7 +529,7 @@ inline BuildSummary build_database(const BuildOptions& options, SqliteStore& sto
       Event done{i, true, {}, {}, {}};
       try {
         const auto job_start = Clock::now();
-        const Object object(builder_scaled_mesh(load_mesh(r.mesh), r.rescale, r.job.scale),
+        const Object object(scaled_model_mesh(load_mesh(r.mesh), r.rescale, r.job.scale),
                             r.job.model + " at " + scale_text(r.job.scale));
         EigengraspPlannerOptions p = options.planner;
         p.grasps = options.grasps;
@@ -551,7 +565,12 @@ inline BuildSummary build_database(const BuildOptions& options, SqliteStore& sto
   BuildSummary summary;
   const auto run_start = Clock::now();
   std::exception_ptr failure;
-  const int workers = std::min<int>(threads, static_cast<int>(queue.size()));
+  // A stop asked for while the models were prepared starts no job.
+  if (!queue.empty() && observer.stop_requested()) {
+    stop = true;
+    summary.interrupted = true;
+  }
+  const int workers = summary.interrupted ? 0 : std::min<int>(threads, static_cast<int>(queue.size()));
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(std::max(0, workers)));
   try {

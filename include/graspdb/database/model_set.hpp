@@ -145,13 +145,6 @@ inline std::vector<ModelFile> find_models(const std::filesystem::path& dir) {
   return result;
 }
 
-/// The mesh of a scaled model as the builder plans on it and the database planner reads it:
-/// the file's mesh scaled by `rescale` about its centre of mass (graspable size), then by
-/// `scale` about the centre of mass, in one step (the two scalings share the centre).
-inline TriMesh builder_scaled_mesh(const TriMesh& file_mesh, double rescale, double scale) {
-  return scaled_about(file_mesh, rescale * scale, mass_properties(file_mesh).center_of_mass);
-}
-
 /// What the database records of one model, computed from its file.
 struct PreparedModel {
   ModelFile file;
@@ -189,8 +182,8 @@ inline std::uint64_t fnv1a(std::span<const char> bytes,
 
 /// Loads `file` and computes its record: the rescale into `range`, the radius, centre and
 /// principal axes at graspable size, the descriptor (when `with_descriptor`) and the radius
-/// at each of `scales` (each measured on `builder_scaled_mesh`). Throws `Error` naming the
-/// file for an unreadable or malformed mesh or one without positive area.
+/// at each of `scales` (each measured on `scaled_model_mesh`, graspable_size.hpp). Throws
+/// `Error` naming the file for an unreadable or malformed mesh or one without positive area.
 inline PreparedModel prepare_model(const ModelFile& file, std::span<const double> scales,
                                    bool with_descriptor, ZernikeScratch& scratch,
                                    const GraspableRange& range = {}) {
@@ -203,7 +196,7 @@ inline PreparedModel prepare_model(const ModelFile& file, std::span<const double
     validate(mesh, file.path.string());
     const MassProperties props = mass_properties(mesh);
     m.rescale = graspable_rescale_factor(props.approximate_radius, range);
-    const TriMesh graspable = builder_scaled_mesh(mesh, m.rescale, 1.0);
+    const TriMesh graspable = scaled_model_mesh(mesh, m.rescale, 1.0);
     const MassProperties g = mass_properties(graspable);
     m.approximate_radius = g.approximate_radius;
     m.center_of_mass = g.center_of_mass;
@@ -212,7 +205,7 @@ inline PreparedModel prepare_model(const ModelFile& file, std::span<const double
     for (const double scale : scales) {
       m.scaled_radii.emplace_back(
           scale, scale == 1.0 ? m.approximate_radius
-                              : mass_properties(builder_scaled_mesh(mesh, m.rescale, scale)).approximate_radius);
+                              : mass_properties(scaled_model_mesh(mesh, m.rescale, scale)).approximate_radius);
     }
   } catch (const Error& e) {
     throw Error(file.path.string(), e.location(), e.reason());
