@@ -1,7 +1,8 @@
 // Database planner kernels: the alignment frame of a model (surface PCA) and the four PCA
 // candidates, ICP refinement (160 samples, up to 15 iterations, best of four starts), one
 // transfer of a stored pre-grasp (Algorithm 1's inner loop: back off, open, approach,
-// autograsp, epsilon, with and without the volume), and neighbour selection by each policy over 7,256 models
+// autograsp, epsilon; then, for volume:1, the volume of a kept grasp, which the planner
+// computes only for the grasps it returns), and neighbour selection by each policy over 7,256 models
 // (the paper's database size; synthetic descriptors, classes and radii). Inputs are
 // interleaved (each call takes the next model or grasp); the counters give wall and
 // thread-CPU median and p90 per call in microseconds, and allocations per call.
@@ -122,11 +123,17 @@ BENCHMARK(BM_IcpRefine)->Unit(benchmark::kMicrosecond);
 void BM_TransferOneGrasp(benchmark::State& state) {
   static const TransferFixture fixture;
   HandScratch<Policy> scratch;
-  DatabasePlannerOptions options;
-  options.volume = state.range(0) != 0;
+  const DatabasePlannerOptions options;
+  const bool volume = state.range(0) != 0;
   int kept = 0;
   timed(state, fixture.tasks.size(), [&](std::size_t i) {
-    kept += detail::transfer_grasp(fixture.hand, fixture.target, fixture.tasks[i], options, scratch).has_value();
+    const auto g = detail::transfer_grasp(fixture.hand, fixture.target, fixture.tasks[i], options, scratch);
+    kept += g.has_value();
+    // The planner computes the volume of the grasps it returns, after ranking.
+    if (g && volume) {
+      benchmark::DoNotOptimize(hand_grasp_quality(fixture.hand, fixture.target, g->grasp.contacts, scratch,
+                                                  VolumePolicy::if_form_closure));
+    }
   });
   state.counters["tasks"] = static_cast<double>(fixture.tasks.size());
   state.counters["kept_fraction"] = static_cast<double>(kept) / static_cast<double>(state.iterations());
