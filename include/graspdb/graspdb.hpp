@@ -82,6 +82,7 @@
 #include "graspdb/planner/annealing_schedule.hpp"
 #include "graspdb/planner/database_planner.hpp"
 #include "graspdb/planner/grasp_source.hpp"
+#include "graspdb/planner/leave_one_out.hpp"
 #include "graspdb/planner/neighbour_policy.hpp"
 #include "graspdb/planner/scale_selection.hpp"
 // database
