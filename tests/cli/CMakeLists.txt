@@ -36,7 +36,11 @@ graspdb_cli_test(massprops_bad_scale 2 ARGS massprops ${data}/cube.off --scale a
   STDERR "--scale")
 graspdb_cli_test(massprops_no_mesh 2 ARGS massprops STDERR "missing MESH")
 graspdb_cli_test(unknown_subcommand 2 ARGS teleport STDERR "unknown subcommand")
-graspdb_cli_test(demo_json 0 ARGS demo --json STDOUT "\"mesh\":\"bunny.off\"")
+graspdb_cli_test(demo_json 0 ARGS demo --json --out ${CMAKE_CURRENT_BINARY_DIR}/demo --hands barrett-rubber
+  --scales 1 --grasps 1 --eigengrasp-seconds 0
+  STDOUT "\"mesh\":\"bunny.off\".*\"grasps_per_hand\":{\"barrett-rubber\":8}.*\"plans\":\\[{\"hand\":\"barrett-rubber\".*\"experiment\":{")
+graspdb_cli_test(demo_unknown_hand 1 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo-bad --hands gripper
+  STDERR "gripper")
 graspdb_cli_test(demo_bad_data_dir 1 ARGS demo --data ${data}/absent STDERR "is not a directory")
 
 # graspdb quality: the cube's face-centre contacts have epsilon mu / sqrt 3 with 4 edges
@@ -198,3 +202,47 @@ graspdb_cli_test(import_no_db 2 ARGS import ${cgdb} STDERR "missing --db")
 graspdb_cli_test(export_no_out 2 ARGS export --db ${store}.sqlite STDERR "missing --out")
 graspdb_cli_test(merge_no_shard 2 ARGS merge --db ${store}-never.sqlite STDERR "missing SHARD")
 graspdb_cli_test(merge_bad_shard 1 ARGS merge ${cgdb}/grasp.txt --db ${store}-never.sqlite STDERR "grasp.txt: not an SQLite database")
+
+# graspdb build: two generated models at one scale for the rubber Barrett, one grasp each
+# (a plain log line per job, stderr not being a terminal); run again it resumes and runs
+# nothing; other settings on the same database, bad usage (2) and bad input (1) are refused.
+set(build_models ${CMAKE_CURRENT_BINARY_DIR}/build_models)
+set(build_db ${CMAKE_CURRENT_BINARY_DIR}/build.sqlite)
+add_test(NAME cli.build_setup COMMAND ${CMAKE_COMMAND} -E rm -f ${build_db} ${build_db}-wal ${build_db}-shm)
+set_tests_properties(cli.build_setup PROPERTIES FIXTURES_SETUP cli_build_clean LABELS cli)
+graspdb_cli_test(build_generate 0 ARGS generate --out ${build_models} --count 2 --seed 3)
+set_tests_properties(cli.build_generate PROPERTIES FIXTURES_SETUP cli_build_models)
+graspdb_cli_test(build_json 0 ARGS build --models ${build_models} --db ${build_db}
+  --hands barrett-rubber --scales 1 --grasps 1 --seed 2 --threads 2 --json
+  STDOUT "\"shard\":\"1/1\",\"jobs_run\":2,\"jobs_done\":2,\"jobs_pending\":0,\"grasps\":2,\"grasps_run\":2,\"seconds\":[0-9.e]+,\"interrupted\":false}"
+  STDERR "2 models, 2 jobs in the database, 2 to run here.job 1/2: m[01] x1 barrett-rubber: 1 grasps in [0-9.]+ s \\(found, best epsilon 0\\.[0-9]+\\)")
+set_tests_properties(cli.build_json PROPERTIES FIXTURES_REQUIRED "cli_build_clean;cli_build_models"
+  FIXTURES_SETUP cli_build_db)
+graspdb_cli_test(build_resume_runs_nothing 0 ARGS build --models ${build_models} --db ${build_db}
+  --hands barrett-rubber --scales 1 --grasps 1 --seed 2
+  STDOUT "ran 0 jobs \\(0 grasps\\).*2 jobs done, 0 pending, 2 grasps")
+graspdb_cli_test(build_other_seed 1 ARGS build --models ${build_models} --db ${build_db}
+  --hands barrett-rubber --scales 1 --grasps 1 --seed 3
+  STDERR "build.seed: was built with 2, this build asks for 3")
+set_tests_properties(cli.build_resume_runs_nothing cli.build_other_seed PROPERTIES
+  FIXTURES_REQUIRED cli_build_db)
+set(build_bad_db ${CMAKE_CURRENT_BINARY_DIR}/build_bad.sqlite)
+graspdb_cli_test(build_unknown_hand 1 ARGS build --models ${build_models} --db ${build_bad_db}
+  --hands barrett-rubber,shadow STDERR "hand 'shadow'.*unknown hand; known hands: barrett-metal, barrett-rubber, human")
+graspdb_cli_test(build_missing_models_dir 1 ARGS build --models ${build_models}_absent --db ${build_bad_db}
+  STDERR "build_models_absent: the models directory does not exist")
+set_tests_properties(cli.build_unknown_hand PROPERTIES FIXTURES_REQUIRED cli_build_models)
+graspdb_cli_test(build_shard_past_count 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --shard 3/2 STDERR "--shard: needs 1 <= I <= N.*got '3/2'")
+graspdb_cli_test(build_shard_zero 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --shard 0/2 STDERR "got '0/2'")
+graspdb_cli_test(build_shard_malformed 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --shard half STDERR "expected I/N")
+graspdb_cli_test(build_bad_scales 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --scales 1,0 STDERR "--scales takes comma-separated positive numbers, got '0'")
+graspdb_cli_test(build_bad_threads 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --threads -1 STDERR "--threads must be an integer in \\[0, 256\\]")
+graspdb_cli_test(build_bad_time_limit 2 ARGS build --models ${build_models} --db ${build_bad_db}
+  --time-limit 0 STDERR "--time-limit must be positive")
+graspdb_cli_test(build_missing_db 2 ARGS build --models ${build_models} STDERR "missing --db FILE")
+graspdb_cli_test(build_missing_models 2 ARGS build --db ${build_bad_db} STDERR "missing --models DIR")
