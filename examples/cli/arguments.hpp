@@ -95,24 +95,42 @@ class Arguments {
     return result;
   }
 
-  /// A comma-separated list of exactly `count` numbers, e.g. `--center 0,0.1,0`.
-  std::vector<double> numbers(const std::string& flag, std::size_t count,
-                              std::vector<double> fallback) const {
+  /// A comma-separated list of non-empty items, e.g. `--hands barrett-rubber,human`; nullopt
+  /// when the flag is absent.
+  std::optional<std::vector<std::string>> list(const std::string& flag) const {
     const auto text = value(flag);
-    if (!text) return fallback;
-    std::vector<double> out;
+    if (!text) return std::nullopt;
+    std::vector<std::string> out;
     std::string_view rest = *text;
     while (true) {
       const auto comma = rest.find(',');
-      out.push_back(parse_number(flag, std::string(rest.substr(0, comma))));
+      out.emplace_back(rest.substr(0, comma));
+      if (out.back().empty()) throw UsageError(flag + ": empty item in '" + *text + "'");
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 1);
     }
-    if (out.size() != count) {
-      throw UsageError(flag + " takes " + std::to_string(count) + " comma-separated numbers, got " +
-                       std::to_string(out.size()));
-    }
     return out;
+  }
+
+  /// A comma-separated list of finite numbers, e.g. `--scales 0.75,1`; nullopt when absent.
+  std::optional<std::vector<double>> number_list(const std::string& flag) const {
+    const auto items = list(flag);
+    if (!items) return std::nullopt;
+    std::vector<double> out;
+    for (const std::string& item : *items) out.push_back(parse_number(flag, item));
+    return out;
+  }
+
+  /// A comma-separated list of exactly `count` numbers, e.g. `--center 0,0.1,0`.
+  std::vector<double> numbers(const std::string& flag, std::size_t count,
+                              std::vector<double> fallback) const {
+    auto out = number_list(flag);
+    if (!out) return fallback;
+    if (out->size() != count) {
+      throw UsageError(flag + " takes " + std::to_string(count) + " comma-separated numbers, got " +
+                       std::to_string(out->size()));
+    }
+    return *out;
   }
 
   bool json() const { return has("--json"); }

@@ -1,24 +1,65 @@
-// graspdb demo [--data DIR] [--json]: the main job on the bundled data. For now it loads
-// every bundled mesh, prepares it as an Object and prints its mass properties and tree depth;
-// the later stages of the pipeline (database build, planning, plot) extend it.
+// graspdb demo [--data DIR] [--out DIR] [--hands H,...] [--scales S,...] [--grasps N]
+// [--eigengrasp-seconds S] [--threads N] [--json]: the main job, end to end, in a few minutes
+// on a 2-core machine (the flags shrink it, for the tests).
+//   1. the bundled real meshes: mass properties and collision trees;
+//   2. a small labelled object set (two models each of box, cylinder, sphere and mug, plus a
+//      held-out mug the database never sees), written to OUT/models and OUT/held-out;
+//   3. the grasp database of the set for the three hands at the paper's four scales, 5 grasps
+//      per job (OUT/demo.db, resumed when it is already there) and its Table I;
+//   4. the database-backed planner grasping the held-out mug with each hand (Zernike
+//      neighbours), its best grasps;
+//   5. the leave-one-out experiment over the database with the first hand (the rubber Barrett
+//      hand unless --hands leaves it out), the eigengrasp planner given 3 s per model: the
+//      n-th best epsilon per method as CSV and as an SVG plot in OUT/experiment.
+// OUT defaults to ./graspdb-demo. The database stays for `graspdb plan`, `stats`, `export`.
+
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "experiment_report.hpp"
 #include "json.hpp"
 #include "mesh_report.hpp"
+#include "object_set_files.hpp"
+#include "plan_report.hpp"
+#include "stats_report.hpp"
 #include "graspdb/core/error.hpp"
+#include "graspdb/database/builder.hpp"
+#include "graspdb/database/sqlite_store.hpp"
+#include "graspdb/database/store_grasp_source.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/object.hpp"
+#include "graspdb/hand/registry.hpp"
+#include "graspdb/planner/database_planner.hpp"
+#include "graspdb/planner/leave_one_out.hpp"
+#include "graspdb/planner/neighbour_policy.hpp"
+#include "graspdb/shape/zernike.hpp"
 
 namespace graspdb::cli {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The database's models: ids 0, 1, 2, 8 of the generated set are a box, a cylinder, a
+/// sphere and a mug (a model's category is its id modulo 17), and 17, 18, 19, 25 a second of
+/// each; 42 is a third mug, held out.
+constexpr std::array<std::uint32_t, 8> demo_model_ids{0, 1, 2, 8, 17, 18, 19, 25};
+constexpr std::uint32_t held_out_id = 42;
+constexpr std::uint64_t demo_seed = 1;
 
 std::vector<std::filesystem::path> bundled_meshes(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) {
@@ -42,28 +83,21 @@ std::filesystem::path default_data_dir() {
                                                : std::filesystem::path(GRASPDB_INSTALLED_DATA_DIR);
 }
 
-}  // namespace
-
-int run_demo(const Words& words) {
-  const Arguments args(words, {"--data"}, {});
-  args.expect_positionals(0);
-  const std::filesystem::path data = args.value("--data").value_or(default_data_dir().string());
-
-  JsonWriter json;
-  json.begin_object().key("meshes").begin_array();
-  if (!args.json()) {
-    std::printf("%-18s %8s %9s %6s %12s %12s %10s %10s %6s %8s\n", "mesh", "vertices",
-                "triangles", "closed", "volume", "area", "approx_r", "max_r", "depth", "ms");
+void report_bundled_meshes(const std::filesystem::path& data, bool as_json, JsonWriter& json) {
+  json.key("meshes").begin_array();
+  if (!as_json) {
+    std::printf("1. bundled meshes (%s)\n", data.string().c_str());
+    std::printf("  %-18s %8s %9s %6s %12s %10s %6s %8s\n", "mesh", "vertices", "triangles",
+                "closed", "volume", "approx_r", "depth", "ms");
   }
   for (const auto& path : bundled_meshes(data)) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const Object object = load_object(path);
     const TriMesh& mesh = object.mesh();
     const MassProperties& props = object.properties();
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = 1e3 * seconds_since(start);
     const std::string name = path.filename().string();
-    if (args.json()) {
+    if (as_json) {
       json.begin_object().field("mesh", name);
       write_mass_properties(json, mesh, props);
       json.field("tree_nodes", object.tree().nodes().size())
@@ -71,14 +105,174 @@ int run_demo(const Words& words) {
           .field("milliseconds", ms)
           .end_object();
     } else {
-      std::printf("%-18s %8zu %9zu %6s %12.6g %12.6g %10.6g %10.6g %6d %8.2f\n", name.c_str(),
+      std::printf("  %-18s %8zu %9zu %6s %12.6g %10.6g %6d %8.2f\n", name.c_str(),
                   mesh.vertices.size(), mesh.triangles.size(), props.watertight ? "yes" : "no",
-                  props.volume, props.surface_area, props.approximate_radius, props.max_radius,
-                  object.tree().depth(), ms);
+                  props.volume, props.approximate_radius, object.tree().depth(), ms);
     }
   }
-  json.end_array().end_object();
-  if (args.json()) std::printf("%s\n", json.str().c_str());
+  json.end_array();
+}
+
+/// One line per finished job on stderr (a progress line when stderr is a terminal).
+class DemoBuildLog final : public BuildObserver {
+ public:
+  explicit DemoBuildLog(bool quiet) : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0) {}
+  void job_finished(const BuildJob& job, const JobOutcome& o, const BuildProgress& p) override {
+    if (quiet_) return;
+    std::fprintf(stderr, terminal_ ? "\r  job %zu/%zu %-8s x%-5.3g %-15s %2lld grasps %6.1f s   "
+                                   : "  job %zu/%zu %s x%.3g %s: %lld grasps in %.1f s\n",
+                 p.done, p.total, job.model.c_str(), job.scale, job.hand.c_str(),
+                 static_cast<long long>(o.grasps), o.seconds);
+    if (terminal_ && p.done == p.total) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool quiet_;
+  bool terminal_;
+};
+
+}  // namespace
+
+int run_demo(const Words& words) {
+  const Arguments args(words,
+                       {"--data", "--out", "--hands", "--scales", "--grasps",
+                        "--eigengrasp-seconds", "--threads"},
+                       {});
+  args.expect_positionals(0);
+  const std::filesystem::path data = args.value("--data").value_or(default_data_dir().string());
+  const std::filesystem::path out = args.value("--out").value_or("graspdb-demo");
+  const int threads = static_cast<int>(args.integer<std::int64_t>("--threads", 0, 0, 256));
+  const bool as_json = args.json();
+  BuildOptions build;
+  build.models = out / "models";
+  build.hands = args.list("--hands").value_or(
+      std::vector<std::string>{"barrett-rubber", "barrett-metal", "human"});
+  if (auto scales = args.number_list("--scales")) build.scales = std::move(*scales);
+  build.grasps = static_cast<int>(args.integer<std::int64_t>("--grasps", 5, 1, 1000));
+  build.time_limit = 60.0;
+  build.threads = threads;
+  build.seed = demo_seed;
+  const double eigengrasp_seconds = args.number("--eigengrasp-seconds", 3.0);
+  if (!(eigengrasp_seconds >= 0.0)) throw UsageError("--eigengrasp-seconds must be non-negative");
+  const auto start = Clock::now();
+
+  JsonWriter json;
+  json.begin_object();
+  report_bundled_meshes(data, as_json, json);
+
+  // 2. The labelled set and the held-out model.
+  const ObjectSetFiles set = write_object_set(out / "models", demo_model_ids, demo_seed, false);
+  const ObjectSetFiles held = write_object_set(out / "held-out", std::array{held_out_id}, demo_seed, false);
+  const ObjectModel& held_model = held.models.front();
+  check_build_options(build);
+  if (!as_json) {
+    std::printf("\n2. labelled object set: %zu models in %s, held out: %s (%s)\n",
+                set.models.size(), (out / "models").string().c_str(),
+                model_file_name(held_model.id).c_str(), held_model.class_path.c_str());
+  }
+
+  // 3. The database.
+  const std::filesystem::path db = out / "demo.db";
+  if (!as_json) {
+    std::printf("\n3. grasp database %s: %zu hands x %zu scales, %d grasps per job\n",
+                db.string().c_str(), build.hands.size(), build.scales.size(), build.grasps);
+  }
+  std::fflush(stdout);
+  const auto build_start = Clock::now();
+  BuildSummary summary;
+  {
+    SqliteStore store = SqliteStore::open(db, OpenMode::create);
+    DemoBuildLog log(as_json);
+    summary = build_database(build, store, log);
+  }
+  const double build_seconds = seconds_since(build_start);
+  const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
+  const SqliteStore::Counts counts = store.counts();
+  json.key("database").begin_object().field("file", db.string());
+  counts_json(json, counts);
+  json.field("jobs_run", summary.jobs_run).field("build_seconds", build_seconds).end_object();
+  if (!as_json) {
+    std::printf("  %zu jobs run in %.1f s; Table I:\n", summary.jobs_run, build_seconds);
+    print_counts(counts, db.string());
+  }
+
+  // 4. The held-out mug with each hand.
+  const StoreGraspSource source(store);
+  const Object held_object(load_mesh(out / "held-out" / model_file_name(held_model.id)),
+                           model_file_name(held_model.id));
+  NeighbourQuery query;
+  query.approximate_radius = held_object.approximate_radius();
+  query.descriptor = zernike_descriptor(held_object);
+  DatabasePlannerOptions planning;
+  planning.threads = threads == 0 ? 2 : threads;
+  planning.max_results = 15;
+  if (!as_json) std::printf("\n4. database planner on the held-out %s (Zernike neighbours, k = %d)\n",
+                            held_model.category.c_str(), planning.k);
+  std::fflush(stdout);
+  json.key("plans").begin_array();
+  for (const std::string& hand_name : build.hands) {
+    with_hand(hand_name, [&](const auto& hand) {
+      const DatabasePlanResult r =
+          plan_from_database(hand, held_object, source, query, ByZernike{}, planning);
+      json.begin_object().field("hand", hand_name);
+      plan_statistics_json(json, r, source.models());
+      json.field("best_epsilon", r.grasps.empty() ? 0.0 : r.grasps.front().grasp.epsilon);
+      json.end_object();
+      if (!as_json) {
+        std::printf("  %s: %zu grasps (%d kept of %d transfers) in %.3f s\n", hand_name.c_str(),
+                    r.grasps.size(), r.kept, r.transfers, r.seconds);
+        print_plan_table(r, source.models(), 3);
+      }
+      return 0;
+    });
+  }
+  json.end_array();
+
+  // 5. The leave-one-out experiment with the rubber Barrett hand.
+  const std::filesystem::path experiment = out / "experiment";
+  std::error_code ec;
+  std::filesystem::create_directories(experiment, ec);
+  if (!std::filesystem::is_directory(experiment)) {
+    throw Error(experiment.string(), "", "cannot create the directory");
+  }
+  LeaveOneOutOptions loo;
+  loo.planner.threads = planning.threads;
+  loo.planner.volume = false;
+  loo.ranks = 10;
+  loo.eigengrasp_seconds = eigengrasp_seconds;
+  loo.eigengrasp.threads = planning.threads;
+  const std::string& loo_hand = build.hands.front();
+  if (!as_json) {
+    std::printf("\n5. leave-one-out experiment, %s, %zu models (eigengrasp planner: %.3g s each)\n",
+                loo_hand.c_str(), source.models().size(), loo.eigengrasp_seconds);
+  }
+  std::fflush(stdout);
+  with_hand(loo_hand, [&](const auto& hand) {
+    const LeaveOneOutResult r = leave_one_out(hand, source, loo);
+    write_experiment_files(experiment, r,
+                           "Leave-one-out, " + loo_hand + ", " + std::to_string(r.models.size()) +
+                               " models, k = " + std::to_string(loo.planner.k));
+    json.key("experiment").begin_object().field("hand", loo_hand).field("out", experiment.string());
+    json.key("methods").begin_array();
+    for (const MethodSummary& m : r.methods) {
+      json.begin_object().field("name", m.name).field("mean_nth_epsilon", m.mean_epsilon);
+      json.field("mean_seconds", m.mean_seconds).end_object();
+    }
+    json.end_array().end_object();
+    if (!as_json) {
+      print_experiment_table(r);
+      std::printf("  plot: %s\n", (experiment / "nth_best_epsilon.svg").string().c_str());
+    }
+    return 0;
+  });
+
+  const double total = seconds_since(start);
+  json.field("seconds", total).end_object();
+  if (as_json) {
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("\ndemo finished in %.1f s; files in %s\n", total, out.string().c_str());
+  }
   return 0;
 }
 

@@ -17,7 +17,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,29 +24,14 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
-#include "svg_plot.hpp"
+#include "plan_report.hpp"
+#include "experiment_report.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/leave_one_out.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Error(path.string(), "", "cannot be written");
-}
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
-}  // namespace
 
 int run_experiment(const Words& words) {
   const Arguments args(words,
@@ -74,16 +58,7 @@ int run_experiment(const Words& words) {
     throw UsageError("--eigengrasp-seconds must be non-negative");
   }
   options.eigengrasp.threads = options.planner.threads;
-  const std::string alignment = args.value("--alignment").value_or("pca");
-  if (alignment == "pca") {
-    options.planner.alignment = AlignmentMode::pca;
-  } else if (alignment == "all") {
-    options.planner.alignment = AlignmentMode::pca_all_candidates;
-  } else if (alignment == "icp") {
-    options.planner.alignment = AlignmentMode::pca_icp;
-  } else {
-    throw UsageError("--alignment must be pca, all or icp, got '" + alignment + "'");
-  }
+  options.planner.alignment = alignment_argument(args);
   if (!is_hand_name(*hand_name)) with_hand(*hand_name, [](const auto&) { return 0; });  // names the known hands
 
   const SqliteStore store = SqliteStore::open(*db, OpenMode::read_only);
@@ -100,34 +75,10 @@ int run_experiment(const Words& words) {
     });
     if (progress) std::fprintf(stderr, "\n");
 
-    std::string csv = "n";
-    for (const MethodSummary& m : r.methods) csv += "," + m.name;
-    csv += "\n";
-    for (int n = 0; n < options.ranks; ++n) {
-      csv += std::to_string(n + 1);
-      for (const MethodSummary& m : r.methods) csv += "," + number(m.mean_epsilon[static_cast<std::size_t>(n)]);
-      csv += "\n";
-    }
-    write_file(dir / "nth_best_epsilon.csv", csv);
-    std::string times = "method,mean_seconds,mean_cpu_seconds,mean_grasps\n";
-    for (const MethodSummary& m : r.methods) {
-      times += m.name + "," + number(m.mean_seconds) + "," + number(m.mean_cpu_seconds) + "," + number(m.mean_grasps) + "\n";
-    }
-    write_file(dir / "planning_time.csv", times);
-    std::string per_model = "model,method,grasps,seconds,best_epsilon\n";
-    for (const HeldOutModel& h : r.models) {
-      for (std::size_t m = 0; m < r.methods.size(); ++m) {
-        per_model += h.name + "," + r.methods[m].name + "," + std::to_string(h.found[m]) + "," +
-                     number(h.seconds[m]) + "," + number(h.epsilons[m].empty() ? 0.0 : h.epsilons[m].front()) + "\n";
-      }
-    }
-    write_file(dir / "per_model.csv", per_model);
-    std::vector<PlotSeries> series;
-    for (const MethodSummary& m : r.methods) series.push_back({m.name, m.mean_epsilon});
-    write_file(dir / "nth_best_epsilon.svg",
-               line_plot_svg("Leave-one-out, " + std::string(hand.name()) + ", " + std::to_string(r.models.size()) +
-                                 " models, k = " + std::to_string(options.planner.k),
-                             "n (rank of the grasp)", "mean epsilon of the n-th best grasp", series));
+    write_experiment_files(dir, r,
+                           "Leave-one-out, " + std::string(hand.name()) + ", " +
+                               std::to_string(r.models.size()) + " models, k = " +
+                               std::to_string(options.planner.k));
 
     if (args.json()) {
       JsonWriter json;
@@ -151,12 +102,7 @@ int run_experiment(const Words& words) {
     }
     std::printf("leave-one-out over %zu models with %.*s (k = %d): files in %s\n", r.models.size(),
                 static_cast<int>(hand.name().size()), hand.name().data(), options.planner.k, dir.string().c_str());
-    std::printf("  %-11s %9s %9s %8s  %s\n", "method", "wall_s", "cpu_s", "grasps", "mean epsilon of the n-th best, n = 1..");
-    for (const MethodSummary& m : r.methods) {
-      std::printf("  %-11s %9.3f %9.3f %8.2f ", m.name.c_str(), m.mean_seconds, m.mean_cpu_seconds, m.mean_grasps);
-      for (std::size_t n = 0; n < m.mean_epsilon.size() && n < 10; ++n) std::printf(" %.3f", m.mean_epsilon[n]);
-      std::printf("\n");
-    }
+    print_experiment_table(r);
     return 0;
   });
 }

@@ -5,37 +5,20 @@
 
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
-#include "graspdb/core/error.hpp"
-#include "graspdb/database/cla.hpp"
-#include "graspdb/database/graspable_size.hpp"
-#include "graspdb/database/object_set.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
-#include "graspdb/geometry/io/off.hpp"
+#include "object_set_files.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-std::string number(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
-}  // namespace
 
 int run_generate(const Words& words) {
   const Arguments args(words, {"--out", "--count", "--seed"}, {});
@@ -46,38 +29,12 @@ int run_generate(const Words& words) {
   const auto count = args.integer<std::uint64_t>("--count", 68, 1, 1000000);
   const auto seed = args.integer<std::uint64_t>("--seed", 1, 0, std::numeric_limits<std::int64_t>::max());
 
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (!std::filesystem::is_directory(out)) {
-    throw Error(out.string(), "", ec ? "cannot create the directory: " + ec.message()
-                                     : "exists and is not a directory");
-  }
-  const bool progress = isatty(fileno(stderr)) != 0;
-  std::vector<ObjectModel> models;
-  models.reserve(count);
-  std::string manifest =
-      "id,file,category,class,rescale,approximate_radius,radius_0.75,radius_1,radius_1.25,"
-      "radius_1.5,vertices,triangles\n";
-  for (std::uint64_t id = 0; id < count; ++id) {
-    ObjectModel model = generate_model(static_cast<std::uint32_t>(id), seed);
-    write_off(model.mesh, out / model_file_name(model.id));
-    manifest += std::to_string(model.id) + ',' + model_file_name(model.id) + ',' + model.category +
-                ',' + model.class_path + ',' + number(model.rescale) + ',' +
-                number(model.approximate_radius);
-    for (double scale : database_scales) manifest += ',' + number(scale * model.approximate_radius);
-    manifest += ',' + std::to_string(model.mesh.vertices.size()) + ',' +
-                std::to_string(model.mesh.triangles.size()) + '\n';
-    model.mesh = TriMesh{};  // written: keep only the record
-    models.push_back(std::move(model));
-    if (progress) std::fprintf(stderr, "\rgenerating %llu/%llu", static_cast<unsigned long long>(id + 1),
-                               static_cast<unsigned long long>(count));
-  }
-  if (progress) std::fprintf(stderr, "\n");
-  const std::filesystem::path cla = out / "generated.cla";
-  const std::filesystem::path csv = out / "models.csv";
-  write_cla(object_set_classification(models), cla);
-  detail::write_file_bytes(csv, manifest);
-
+  std::vector<std::uint32_t> ids(count);
+  for (std::uint64_t id = 0; id < count; ++id) ids[id] = static_cast<std::uint32_t>(id);
+  const ObjectSetFiles files = write_object_set(out, ids, seed, isatty(fileno(stderr)) != 0);
+  const std::vector<ObjectModel>& models = files.models;
+  const std::filesystem::path& cla = files.classification;
+  const std::filesystem::path& csv = files.manifest;
   std::map<std::string, std::size_t> per_class;
   for (const ObjectModel& m : models) ++per_class[m.class_path];
   if (args.json()) {

@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "grasp_report.hpp"
 #include "json.hpp"
+#include "plan_report.hpp"
 #include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
@@ -77,16 +78,7 @@ int run_plan(const Words& words) {
   options.seed = static_cast<std::uint64_t>(
       args.integer<std::int64_t>("--seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
   options.max_results = static_cast<int>(args.integer<std::int64_t>("--max-grasps", 15, 0, 1000000));
-  const std::string alignment = args.value("--alignment").value_or("pca");
-  if (alignment == "pca") {
-    options.alignment = AlignmentMode::pca;
-  } else if (alignment == "all") {
-    options.alignment = AlignmentMode::pca_all_candidates;
-  } else if (alignment == "icp") {
-    options.alignment = AlignmentMode::pca_icp;
-  } else {
-    throw UsageError("--alignment must be pca, all or icp, got '" + alignment + "'");
-  }
+  options.alignment = alignment_argument(args);
   const std::string policy = args.value("--neighbours").value_or("zernike");
   if (policy != "zernike" && policy != "class" && policy != "unordered") {
     throw UsageError("--neighbours must be zernike, class or unordered, got '" + policy + "'");
@@ -138,16 +130,7 @@ int run_plan(const Words& words) {
         json.end_object();
       }
       json.end_array();
-      json.key("neighbours").begin_array();
-      for (const Neighbour& n : r.neighbours) {
-        json.begin_object();
-        json.field("name", models[n.index].name).field("id", n.id).field("distance", n.distance);
-        json.field("rank", n.rank);
-        json.end_object();
-      }
-      json.end_array();
-      json.field("transfers", r.transfers).field("kept", r.kept).field("seconds", r.seconds);
-      json.field("preparation_seconds", r.preparation_seconds).field("transfer_seconds", r.transfer_seconds);
+      plan_statistics_json(json, r, models);
       json.field("k", options.k).field("tau", options.tau).field("seed", static_cast<std::int64_t>(options.seed));
       json.end_object();
       std::printf("%s\n", json.str().c_str());
@@ -156,16 +139,7 @@ int run_plan(const Words& words) {
     std::printf("%s with %.*s: %zu grasps (%d kept of %d transfers) from %zu %s neighbours in %.3f s\n",
                 path.c_str(), static_cast<int>(hand.name().size()), hand.name().data(), r.grasps.size(),
                 r.kept, r.transfers, r.neighbours.size(), policy.c_str(), r.seconds);
-    std::printf("  neighbours:");
-    for (const Neighbour& n : r.neighbours) std::printf(" %s (%.4g)", models[n.index].name.c_str(), n.distance);
-    std::printf("\n");
-    if (r.grasps.empty()) return 0;
-    std::printf("  %4s %10s %10s %8s  %-14s %6s\n", "rank", "epsilon", "volume", "contacts", "neighbour", "scale");
-    for (std::size_t i = 0; i < r.grasps.size(); ++i) {
-      const TransferredGrasp& g = r.grasps[i];
-      std::printf("  %4zu %10.6f %10.4g %8zu  %-14s %6.3g\n", i + 1, g.grasp.epsilon, g.grasp.volume,
-                  g.grasp.contacts.size(), g.neighbour_name.c_str(), g.scale);
-    }
+    print_plan_table(r, models);
     return 0;
   });
 }
