@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "per_call_timing.hpp"
 #include "graspdb/core/random.hpp"
 #include "graspdb/database/object_set.hpp"
 #include "graspdb/geometry/object.hpp"
@@ -27,41 +28,6 @@ namespace {
 
 using namespace graspdb;
 using Policy = Barrett<Rubber>;
-
-double thread_cpu_micros() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
-}
-
-template <typename Call>
-void timed(benchmark::State& state, std::size_t n, Call&& call) {
-  std::vector<double> wall, cpu;
-  wall.reserve(4096);
-  cpu.reserve(4096);
-  std::size_t i = 0;
-  const std::size_t before = bench::allocations.load();
-  for (auto _ : state) {
-    const double c0 = thread_cpu_micros();
-    const auto t0 = std::chrono::steady_clock::now();
-    call(i++ % n);
-    const auto t1 = std::chrono::steady_clock::now();
-    const double c1 = thread_cpu_micros();
-    if (wall.size() < wall.capacity()) {
-      wall.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-      cpu.push_back(c1 - c0);
-    }
-  }
-  state.counters["mallocs_per_call"] = bench::allocations_per_call(state, before);
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  if (!wall.empty()) {
-    state.counters["median_us"] = wall[wall.size() / 2];
-    state.counters["p90_us"] = wall[wall.size() * 9 / 10];
-    state.counters["cpu_median_us"] = cpu[cpu.size() / 2];
-    state.counters["cpu_p90_us"] = cpu[cpu.size() * 9 / 10];
-  }
-}
 
 /// Eight models of the object set (one per category 8..15: mug to banana) at graspable size.
 const std::vector<Object>& models() {
@@ -100,7 +66,7 @@ struct TransferFixture {
 
 void BM_AlignmentFrame(benchmark::State& state) {
   const auto& objects = models();
-  timed(state, objects.size(), [&](std::size_t i) {
+  bench::timed(state, bench::allocations, objects.size(), [&](std::size_t i) {
     const AlignmentFrame f = alignment_frame(objects[i]);
     benchmark::DoNotOptimize(pca_alignment_candidates(f, alignment_frame(objects[(i + 1) % objects.size()])));
   });
@@ -111,7 +77,7 @@ void BM_IcpRefine(benchmark::State& state) {
   const auto& objects = models();
   std::vector<AlignmentFrame> frames;
   for (const Object& o : objects) frames.push_back(alignment_frame(o));
-  timed(state, objects.size(), [&](std::size_t i) {
+  bench::timed(state, bench::allocations, objects.size(), [&](std::size_t i) {
     const std::size_t j = (i + 1) % objects.size();
     const auto starts = pca_alignment_candidates(frames[i], frames[j]);
     benchmark::DoNotOptimize(refine_alignment_icp(objects[j].mesh(), objects[i], starts,
@@ -126,7 +92,7 @@ void BM_TransferOneGrasp(benchmark::State& state) {
   const DatabasePlannerOptions options;
   const bool volume = state.range(0) != 0;
   int kept = 0;
-  timed(state, fixture.tasks.size(), [&](std::size_t i) {
+  bench::timed(state, bench::allocations, fixture.tasks.size(), [&](std::size_t i) {
     const auto g = detail::transfer_grasp(fixture.hand, fixture.target, fixture.tasks[i], options, scratch);
     kept += g.has_value();
     // The planner computes the volume of the grasps it returns, after ranking.
@@ -167,7 +133,7 @@ template <class P>
 void BM_SelectNeighbours(benchmark::State& state) {
   const auto& source = big_source();
   const std::vector<std::int64_t> excluded{0};
-  timed(state, 64, [&](std::size_t i) {
+  bench::timed(state, bench::allocations, 64, [&](std::size_t i) {
     NeighbourQuery q;
     q.descriptor = source[i * 97].descriptor;
     q.classes = source[i * 97].classes;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "per_call_timing.hpp"
 #include "graspdb/core/random.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/primitives.hpp"
@@ -44,47 +45,6 @@ extern "C" void* malloc(std::size_t size) noexcept {
 namespace {
 
 using namespace graspdb;
-
-double thread_cpu_micros() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
-}
-
-// Times `call(i)` once per iteration on input i mod n: wall and thread-CPU median and p90,
-// and mallocs per call.
-template <typename Call>
-void timed(benchmark::State& state, std::size_t n, Call&& call) {
-  std::vector<double> wall, cpu;
-  wall.reserve(4096);
-  cpu.reserve(4096);
-  std::size_t i = 0;
-  long allocated = 0, calls = 0;
-  for (auto _ : state) {
-    const long before = allocations.load(std::memory_order_relaxed);
-    const double cpu_start = thread_cpu_micros();
-    const auto start = std::chrono::steady_clock::now();
-    call(i % n);
-    const auto stop = std::chrono::steady_clock::now();
-    const double cpu_stop = thread_cpu_micros();
-    allocated += allocations.load(std::memory_order_relaxed) - before;
-    ++calls;
-    if (wall.size() < wall.capacity()) {
-      wall.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-      cpu.push_back(cpu_stop - cpu_start);
-    }
-    ++i;
-  }
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  if (!wall.empty()) {
-    state.counters["median_us"] = wall[wall.size() / 2];
-    state.counters["p90_us"] = wall[wall.size() * 9 / 10];
-    state.counters["cpu_median_us"] = cpu[cpu.size() / 2];
-    state.counters["cpu_p90_us"] = cpu[cpu.size() * 9 / 10];
-  }
-  state.counters["mallocs_per_call"] = calls > 0 ? static_cast<double>(allocated) / calls : 0.0;
-}
 
 Pose random_pose(Rng& rng) {
   Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
@@ -129,7 +89,7 @@ void voxelize_object(benchmark::State& state, int triangles, bool open) {
   VoxelizerScratch scratch;
   VoxelGrid grid;
   for (const Object& o : list) voxelize(o, {}, scratch, grid);  // grow the buffers
-  timed(state, list.size(), [&](std::size_t i) {
+  bench::timed(state, allocations, list.size(), [&](std::size_t i) {
     voxelize(list[i], {}, scratch, grid);
     benchmark::DoNotOptimize(grid.occupied);
   });
@@ -141,7 +101,7 @@ void descriptor_object(benchmark::State& state, int triangles, bool open) {
   ZernikeScratch scratch;
   ZernikeDescriptor out;
   for (const Object& o : list) zernike_descriptor(o, {}, scratch, out);
-  timed(state, list.size(), [&](std::size_t i) {
+  bench::timed(state, allocations, list.size(), [&](std::size_t i) {
     zernike_descriptor(list[i], {}, scratch, out);
     benchmark::DoNotOptimize(out.data());
   });
@@ -152,7 +112,7 @@ void descriptor_mesh(benchmark::State& state, int triangles) {
   ZernikeScratch scratch;
   ZernikeDescriptor out;
   for (const Object& o : list) zernike_descriptor(o.mesh(), {}, scratch, out);
-  timed(state, list.size(), [&](std::size_t i) {
+  bench::timed(state, allocations, list.size(), [&](std::size_t i) {
     zernike_descriptor(list[i].mesh(), {}, scratch, out);
     benchmark::DoNotOptimize(out.data());
   });
@@ -165,14 +125,14 @@ void descriptor_grid(benchmark::State& state) {
   ZernikeScratch scratch;
   ZernikeDescriptor out;
   for (const VoxelGrid& g : grids) zernike_descriptor(g, basis, scratch, out);
-  timed(state, grids.size(), [&](std::size_t i) {
+  bench::timed(state, allocations, grids.size(), [&](std::size_t i) {
     zernike_descriptor(grids[i], basis, scratch, out);
     benchmark::DoNotOptimize(out.data());
   });
 }
 
 void basis_build(benchmark::State& state) {
-  timed(state, 1, [](std::size_t) {
+  bench::timed(state, allocations, 1, [](std::size_t) {
     const ZernikeBasis basis(20);
     benchmark::DoNotOptimize(basis.moment_count());
   });
@@ -218,7 +178,7 @@ void k_nearest(benchmark::State& state, std::size_t models) {
   for (int q = 0; q < 64; ++q) queries.push_back(perturbed(base[rng.below(base.size())], rng));
   std::vector<ShapeMatch> out;
   out.reserve(5);
-  timed(state, queries.size(), [&](std::size_t i) {
+  bench::timed(state, allocations, queries.size(), [&](std::size_t i) {
     index.k_nearest(queries[i], 5, out);
     benchmark::DoNotOptimize(out.data());
   });

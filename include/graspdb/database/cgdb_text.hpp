@@ -318,27 +318,19 @@ inline CgdbTextReport export_cgdb_text(const SqliteStore& store, const std::file
     } else if (name == "grasp") {
       for (const GraspRecord& r : store.all_grasps()) {
         const Grasp& g = r.grasp;
-        std::vector<double> points, normals, mus, links, frames;
-        for (const Contact& c : g.contacts) {
-          points.insert(points.end(), c.point.data(), c.point.data() + 3);
-          normals.insert(normals.end(), c.normal.data(), c.normal.data() + 3);
-          mus.push_back(c.mu);
-          links.push_back(static_cast<double>(c.link));
-          const auto m = detail::matrix_rows(c.frame);
-          frames.insert(frames.end(), m.begin(), m.end());
-        }
+        const detail::ContactColumns c = detail::contact_columns(g.contacts);
         TextLine l;
         l.integer(r.id).integer(r.scaled_model_id).integer(r.hand_id).integer(r.grasp_source_id);
         l.array(g.pregrasp_dofs, detail::pose_dof_code, detail::no_shift);
         l.array(detail::pose_position(g.pregrasp_pose), detail::space_complete_code, detail::position_shift);
         l.array(g.grasp_dofs, detail::pose_dof_code, detail::no_shift);
         l.array(detail::pose_position(g.grasp_pose), detail::space_complete_code, detail::position_shift);
-        l.array(points, detail::mm_shift);
+        l.array(c.points, detail::mm_shift);
         l.real(g.epsilon).real(g.volume).real(g.energy);
         l.array(g.pregrasp_eigen);
         l.array(detail::pose_rows(g.pregrasp_pose), std::nullopt, detail::pose_rows_shift);
         l.array(detail::pose_rows(g.grasp_pose), std::nullopt, detail::pose_rows_shift);
-        l.array(g.grasp_joints).array(normals).array(mus).array(links).array(frames);
+        l.array(g.grasp_joints).array(c.normals).array(c.mus).array(c.links).array(c.frames);
         emit(l);
       }
     } else if (name == "neighbor") {

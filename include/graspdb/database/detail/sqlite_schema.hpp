@@ -293,28 +293,39 @@ inline const char* status_text(JobStatus status) noexcept {
   return status == JobStatus::done ? "done" : "pending";
 }
 
+/// A grasp's contacts as the flat arrays of the `grasp_contacts` (points, the CGDB's column)
+/// and graspdb's `grasp_contact_*` columns: normals, friction, links, frames (row-major).
+struct ContactColumns {
+  std::vector<double> points, normals, mus, links, frames;
+};
+
+inline ContactColumns contact_columns(const std::vector<Contact>& contacts) {
+  ContactColumns out;
+  for (const Contact& c : contacts) {
+    out.points.insert(out.points.end(), c.point.data(), c.point.data() + 3);
+    out.normals.insert(out.normals.end(), c.normal.data(), c.normal.data() + 3);
+    out.mus.push_back(c.mu);
+    out.links.push_back(static_cast<double>(c.link));
+    const std::vector<double> f = matrix_rows(c.frame);
+    out.frames.insert(out.frames.end(), f.begin(), f.end());
+  }
+  return out;
+}
+
 /// The grasp's columns from `grasp_pregrasp_joints` on, in `sql::insert_grasp`'s order.
 inline void bind_grasp_columns(SqliteQuery& q, const Grasp& g) {
   q.bind(brace(g.pregrasp_dofs, pose_dof_code));
   q.bind(brace(pose_position(g.pregrasp_pose), space_complete_code));
   q.bind(brace(g.grasp_dofs, pose_dof_code));
   q.bind(brace(pose_position(g.grasp_pose), space_complete_code));
-  std::vector<double> points, normals, mus, links, frames;
-  for (const Contact& c : g.contacts) {
-    points.insert(points.end(), c.point.data(), c.point.data() + 3);
-    normals.insert(normals.end(), c.normal.data(), c.normal.data() + 3);
-    mus.push_back(c.mu);
-    links.push_back(static_cast<double>(c.link));
-    const std::vector<double> f = matrix_rows(c.frame);
-    frames.insert(frames.end(), f.begin(), f.end());
-  }
-  q.bind(brace(points));
+  const ContactColumns c = contact_columns(g.contacts);
+  q.bind(brace(c.points));
   q.bind(g.epsilon).bind(g.volume).bind(g.energy);
   q.bind(brace(g.pregrasp_eigen));
   q.bind(brace(pose_rows(g.pregrasp_pose)));
   q.bind(brace(pose_rows(g.grasp_pose)));
   q.bind(brace(g.grasp_joints));
-  q.bind(brace(normals)).bind(brace(mus)).bind(brace(links)).bind(brace(frames));
+  q.bind(brace(c.normals)).bind(brace(c.mus)).bind(brace(c.links)).bind(brace(c.frames));
 }
 
 /// Checks the file's bytes before SQLite sees it: the SQLite header, and (when no write-ahead
