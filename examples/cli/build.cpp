@@ -11,7 +11,6 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <cmath>
 #include <csignal>
 #include <cstdint>
@@ -51,18 +50,6 @@ void install_stop_handlers() {
   action.sa_flags = 0;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 std::string duration(double seconds) {
@@ -145,18 +132,15 @@ int run_build(const Words& words) {
 
   BuildOptions options;
   options.models = *models;
-  if (const auto hands = args.value("--hands")) options.hands = split(*hands);
-  if (const auto scales = args.value("--scales")) {
-    options.scales.clear();
-    for (const std::string& s : split(*scales)) {
-      double scale = 0.0;
-      const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), scale);
-      if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(scale) ||
-          !(scale > 0.0)) {
-        throw UsageError("--scales takes comma-separated positive numbers, got '" + s + "'");
+  if (auto hands = args.list("--hands")) options.hands = std::move(*hands);
+  if (auto scales = args.number_list("--scales")) {
+    for (const double scale : *scales) {
+      if (!(scale > 0.0)) {
+        throw UsageError("--scales takes comma-separated positive numbers, got '" +
+                         scale_text(scale) + "'");
       }
-      options.scales.push_back(scale);
     }
+    options.scales = std::move(*scales);
   }
   options.grasps = args.integer<int>("--grasps", 15, 1, 100000);
   options.time_limit = args.number("--time-limit", 1200.0);

@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -46,15 +45,6 @@ std::optional<OriginalModelRecord> model_of_file(const SqliteStore& store, const
     if (std::filesystem::equivalent(model_geometry_file(store, m), mesh, ec) && !ec) return m;
   }
   return std::nullopt;
-}
-
-std::vector<std::string> comma_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) {
-    if (!part.empty()) out.push_back(part);
-  }
-  return out;
 }
 
 }  // namespace
@@ -96,8 +86,8 @@ int run_plan(const Words& words) {
                       path);
   NeighbourQuery query;
   query.approximate_radius = object.approximate_radius();
-  if (const auto c = args.value("--class")) {
-    query.classes = comma_list(*c);
+  if (auto c = args.list("--class")) {
+    query.classes = std::move(*c);
   } else if (known) {
     query.classes = known->tags;
   }
