@@ -17,29 +17,13 @@
 #include "graspdb/geometry/io/off.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
 #include "graspdb/geometry/primitives.hpp"
+#include "support/temp_dir.hpp"
 
 namespace graspdb {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh directory under the system's temporary directory, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("graspdb_builder_models_" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;

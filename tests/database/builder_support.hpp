@@ -17,31 +17,12 @@
 #include "graspdb/database/object_set.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/geometry/io/off.hpp"
+#include "graspdb/precompiled_hands.hpp"
+#include "support/temp_dir.hpp"
 
 namespace graspdb::test {
 
 namespace fs = std::filesystem;
-
-/// A fresh directory under the system's temporary directory, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("graspdb_builder_" + name)) {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 /// Writes generated models `ids` of the set of seed 1 as `m<id>.off` plus their `.cla` into
 /// `dir`. Ids 2 and 19 are spheres (one class), 8 a mug, 5 a torus.
@@ -128,10 +109,15 @@ inline Content content_of(const SqliteStore& store) {
   for (const OriginalModelRecord& m : store.original_models()) {
     model_name[m.id] = m.name;
     std::string v = m.geometry_path + " " + scale_text(m.rescale) + " " + scale_text(m.approximate_radius);
-    for (const std::string& t : m.tags) v += " " + t;
-    for (int k = 0; k < 3; ++k) v += " " + scale_text(m.center_of_mass[k]);
-    for (int k = 0; k < 9; ++k) v += " " + scale_text(m.principal_axes(k / 3, k % 3));
-    for (double d : m.descriptor) v += " " + scale_text(d);
+    // Appended field by field: GCC 12 warns falsely (-Wrestrict) on `v += " " + t` here.
+    const auto field = [&v](const std::string& t) {
+      v += ' ';
+      v += t;
+    };
+    for (const std::string& t : m.tags) field(t);
+    for (int k = 0; k < 3; ++k) field(scale_text(m.center_of_mass[k]));
+    for (int k = 0; k < 9; ++k) field(scale_text(m.principal_axes(k / 3, k % 3)));
+    for (double d : m.descriptor) field(scale_text(d));
     c.models[m.name] = v;
   }
   for (const ScaledModelRecord& s : store.scaled_models()) {

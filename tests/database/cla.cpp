@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "support/temp_dir.hpp"
+
 namespace graspdb {
 namespace {
 
@@ -71,10 +73,10 @@ TEST(Cla, WriteThenReadGivesTheSameClassification) {
       {"0", "household/mug"}, {"1", "tool/hammer"}, {"2", "household/mug"}, {"3", "household/bowl"},
       {"bunny", "animal/quadruped"}};
   const Classification c = classification_from_paths(models);
-  const auto path = std::filesystem::temp_directory_path() / "graspdb_test_cla_round_trip.cla";
+  const test::TempDir dir("cla");
+  const auto path = dir / "round_trip.cla";
   write_cla(c, path);
   const Classification back = read_cla(path);
-  std::filesystem::remove(path);
   EXPECT_EQ(back, c);
   ASSERT_EQ(c.classes.size(), 7u);  // household, mug, tool, hammer, bowl, animal, quadruped
   EXPECT_EQ(c.find("mug")->models, (std::vector<std::string>{"0", "2"}));

@@ -1,7 +1,6 @@
 #pragma once
 // Fixtures for the store tests: random records with every field set (awkward doubles
-// included: tiny, huge, negative zero, subnormal), a fresh temporary directory per test,
-// and a small filled store.
+// included: tiny, huge, negative zero, subnormal), and a small filled store.
 
 #include <gtest/gtest.h>
 
@@ -12,10 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
+#include "support/temp_dir.hpp"
 
 namespace graspdb::test {
 
@@ -97,27 +95,6 @@ inline OriginalModelRecord random_model(std::uint64_t& state, const std::string&
   return m;
 }
 
-/// A fresh empty directory for one test, removed by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("graspdb_" + tag + "_" + std::string(info ? info->name() : "x") + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// Fills `store` with `models` models (2 tags each), 2 scales each, 2 hands, a source,
 /// `grasps_per_job` grasps per (scaled model, hand) committed as done jobs, neighbours,
