@@ -15,6 +15,7 @@ set(GRASPDB_SANITIZE "" CACHE STRING "Sanitizers for the project's own targets, 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GraspdbWarnings)
 include(GraspdbSanitizers)
+include(GraspdbPrecompiledHands)
 
 # The toolkit's dependencies: every one of them is a Debian package (see README.md).
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -44,7 +45,16 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/graspdbConfigVersion.cmak
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/graspdbConfig.cmake
               ${PROJECT_BINARY_DIR}/graspdbConfigVersion.cmake
+              cmake/GraspdbPrecompiledHands.cmake
         DESTINATION ${GRASPDB_CMAKE_DIR})
+
+# The project's own tests, examples and benchmarks compile the registered hands' algorithms
+# once, here (graspdb_add_executable links it; a source opts in by including the header).
+if(GRASPDB_BUILD_TESTS OR GRASPDB_BUILD_EXAMPLES OR GRASPDB_BUILD_BENCHMARKS)
+  graspdb_add_precompiled_hands(graspdb_precompiled_hands)
+  graspdb_set_warnings(graspdb_precompiled_hands)
+  graspdb_set_sanitizers(graspdb_precompiled_hands)
+endif()
 
 if(GRASPDB_BUILD_TESTS)
   enable_testing()

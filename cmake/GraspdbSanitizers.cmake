@@ -7,10 +7,15 @@ function(graspdb_set_sanitizers target)
   endif()
 endfunction()
 
-# A project executable: warnings, sanitizers, the toolkit.
+# A project executable: warnings, sanitizers, the toolkit, and the registered hands'
+# precompiled algorithms when the build has them (a static library: only what a source
+# declared extern through <graspdb/precompiled_hands.hpp> is taken from it).
 function(graspdb_add_executable target)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE graspdb::graspdb)
+  if(TARGET graspdb_precompiled_hands)
+    target_link_libraries(${target} PRIVATE graspdb_precompiled_hands)
+  endif()
   graspdb_set_warnings(${target})
   graspdb_set_sanitizers(${target})
 endfunction()

@@ -23,6 +23,7 @@
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/planner/database_planner.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace {
 

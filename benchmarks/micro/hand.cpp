@@ -24,6 +24,7 @@
 #include "graspdb/hand/motion.hpp"
 #if __has_include("graspdb/hand/human.hpp")
 #include "graspdb/hand/human.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #define GRASPDB_BENCH_HUMAN 1
 #endif
 

@@ -34,6 +34,7 @@
 #include "graspdb/database/object_set.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/geometry/io/off.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace {
 

@@ -27,6 +27,7 @@
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
 #include "graspdb/planner/leave_one_out.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #include "graspdb/shape/zernike.hpp"
 
 namespace {

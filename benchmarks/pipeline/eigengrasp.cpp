@@ -36,6 +36,7 @@
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace {
 

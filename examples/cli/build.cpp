@@ -27,6 +27,7 @@
 #include "graspdb/core/error.hpp"
 #include "graspdb/database/builder.hpp"
 #include "graspdb/database/sqlite_store.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
 

@@ -43,6 +43,7 @@
 #include "graspdb/planner/database_planner.hpp"
 #include "graspdb/planner/leave_one_out.hpp"
 #include "graspdb/planner/neighbour_policy.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #include "graspdb/shape/zernike.hpp"
 
 namespace graspdb::cli {

@@ -25,6 +25,7 @@
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
 

@@ -30,6 +30,7 @@
 #include "graspdb/database/store_grasp_source.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/leave_one_out.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
 

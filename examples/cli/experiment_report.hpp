@@ -27,11 +27,16 @@ inline void write_experiment_files(const std::filesystem::path& dir, const Leave
   };
   const std::size_t ranks = r.methods.empty() ? 0 : r.methods.front().mean_epsilon.size();
   std::string csv = "n";
-  for (const MethodSummary& m : r.methods) csv += "," + m.name;
+  // Appended in two steps: GCC 12 warns falsely (-Wrestrict) on `csv += "," + text`.
+  const auto cell = [&csv](const std::string& text) {
+    csv += ',';
+    csv += text;
+  };
+  for (const MethodSummary& m : r.methods) cell(m.name);
   csv += "\n";
   for (std::size_t n = 0; n < ranks; ++n) {
     csv += std::to_string(n + 1);
-    for (const MethodSummary& m : r.methods) csv += "," + number(m.mean_epsilon[n]);
+    for (const MethodSummary& m : r.methods) cell(number(m.mean_epsilon[n]));
     csv += "\n";
   }
   graspdb::detail::write_file_bytes(dir / "nth_best_epsilon.csv", csv);

@@ -21,6 +21,7 @@
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/motion.hpp"
 #include "graspdb/hand/registry.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
 

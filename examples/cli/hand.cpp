@@ -10,6 +10,7 @@
 #include "json.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/registry.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
 

@@ -32,6 +32,7 @@
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/database_planner.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #include "graspdb/shape/zernike.hpp"
 
 namespace graspdb::cli {

@@ -3,3 +3,8 @@ project(graspdb_downstream LANGUAGES CXX)
 find_package(graspdb CONFIG REQUIRED)
 add_executable(downstream_app main.cpp)
 target_link_libraries(downstream_app PRIVATE graspdb::graspdb)
+# The package also ships the helper that compiles the registered hands once (not built here:
+# the in-tree build uses the same function for its tests).
+if(NOT COMMAND graspdb_add_precompiled_hands)
+  message(FATAL_ERROR "find_package(graspdb) did not define graspdb_add_precompiled_hands()")
+endif()

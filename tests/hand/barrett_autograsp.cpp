@@ -15,6 +15,7 @@
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #include "support.hpp"
 
 namespace graspdb {

@@ -11,6 +11,7 @@
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/precompiled_hands.hpp"
 #include "support.hpp"
 
 namespace graspdb {

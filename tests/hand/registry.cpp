@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "graspdb/precompiled_hands.hpp"
+
 namespace graspdb {
 namespace {
 

@@ -12,6 +12,7 @@
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb {
 namespace {

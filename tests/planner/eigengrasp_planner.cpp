@@ -8,6 +8,7 @@
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
+#include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb {
 namespace {
