@@ -77,3 +77,6 @@ if(NOT GRASPDB_SANITIZE)
   target_link_libraries(test_standalone_headers PRIVATE graspdb::graspdb)
   graspdb_set_warnings(test_standalone_headers)
 endif()
+
+# The include layering (module order, detail/ headers, the CLI on public headers only).
+include(support/layering_tests.cmake)

@@ -1,0 +1,3 @@
+#pragma once
+#include <cstdio>
+#include "graspdb/core/error.hpp"

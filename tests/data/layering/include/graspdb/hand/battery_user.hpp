@@ -1,0 +1,3 @@
+#pragma once
+#include "graspdb/quality/epsilon.hpp"
+#include "graspdb/testing/hand_battery.hpp"

@@ -1,0 +1,3 @@
+#pragma once
+#include "graspdb/planner/grasp.hpp"
+#include "graspdb/graspdb.hpp"
