@@ -1,5 +1,5 @@
 // graspdb generate --out DIR [--count N] [--seed N] [--json]: writes the procedural labelled
-// object set (DESIGN.md section 5): DIR/m<id>.off per model at graspable size (scale 1.0,
+// object set: DIR/m<id>.off per model at graspable size (scale 1.0,
 // metres, centre of mass at the origin), DIR/generated.cla (PSB class file) and
 // DIR/models.csv (category, class, rescale factor and approximate radius at each scale).
 

@@ -1,4 +1,4 @@
-# The graspdb CLI's contract (DESIGN.md section 5), tested through the built executable.
+# The graspdb CLI's contract (README, "The `graspdb` CLI"), tested through the built executable.
 set(data ${PROJECT_SOURCE_DIR}/examples/data)
 function(graspdb_cli_test name status)
   cmake_parse_arguments(arg "" "STDOUT;STDERR" "ARGS" ${ARGN})

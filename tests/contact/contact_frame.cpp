@@ -1,4 +1,4 @@
-// Specification of the contact frame: GraspIt!'s tangent basis (DESIGN.md section 4), an
+// Specification of the contact frame: GraspIt!'s tangent basis (src/contact/contact.cpp), an
 // orthonormal right-handed frame for every normal, and make_contact's normalisation.
 
 #include "graspdb/contact/contact.hpp"

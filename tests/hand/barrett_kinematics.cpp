@@ -15,7 +15,8 @@ namespace {
 using BarrettHand = Hand<Barrett<Rubber>>;
 constexpr double deg = std::numbers::pi / 180.0;
 
-// Positions of the F2 link frames derived by hand from the DH table (graspit.md section 1):
+// Positions of the F2 link frames derived by hand from the DH table of GraspIt!'s
+// models/robots/Barrett/Barrett.xml:
 // chain base (-25, 0, -1) mm; at spread s the knuckle axis turns the finger plane about +z_palm;
 // in that plane the finger starts at radius 50 mm and bends up by the summed joint angles.
 Vec3 f2_frame(double spread, double q, int link) {

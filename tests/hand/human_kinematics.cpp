@@ -1,5 +1,5 @@
 // The 20-DOF human hand's tables and kinematics against values derived by hand from GraspIt!'s
-// HumanHand20DOF.xml (graspit.md section 2) with plain trigonometry, never through Hand's own
+// models/robots/HumanHand/HumanHand20DOF.xml with plain trigonometry, never through Hand's own
 // DH code; DOF limits, velocities and clamping; both eigengrasp sets.
 
 #include "graspdb/hand/human.hpp"

@@ -67,8 +67,9 @@ TEST(AnnealingSchedule, NamedSetsCarryGraspItsTable) {
   EXPECT_EQ(o.k0, 100);
 }
 
-// graspit.md section 5: T_nbr at k = 30000 / 50000 / 70000 is 9.4e-6 / 1.75e-6 / 5.5e-7,
-// and T/ERR_ADJ (the acceptance temperature in energy units) is 9.4 / 1.75 / 0.55.
+// GraspIt!'s ANNEAL_DEFAULT (src/EGPlanner/simAnnParams.cpp) worked by hand: T_nbr at
+// k = 30000 / 50000 / 70000 is 9.4e-6 / 1.75e-6 / 5.5e-7, and T/ERR_ADJ (the acceptance
+// temperature in energy units) is 9.4 / 1.75 / 0.55.
 TEST(AnnealingSchedule, DefaultSetMatchesTheWorkedValues) {
   const AnnealingSchedule d = AnnealingSchedule::graspit_default();
   EXPECT_NEAR(d.neighbour_temperature(30000), 9.4e-6, 0.05e-6);

@@ -12,7 +12,7 @@ namespace graspdb {
 
 /// The contact frame of a unit inward normal `n`, as the columns (u, v, n).
 ///
-/// The tangent basis is GraspIt!'s (DESIGN.md section 4), so that cone edges and therefore
+/// The tangent basis is GraspIt!'s (`src/contact/contact.cpp`), so that cone edges and therefore
 /// qualities match GraspIt!'s for the same contacts: u = n x (1, 0, 0) normalised, or
 /// n x (0, 0, 1) normalised when n is within 1e-6 rad of the x axis; v = n x u. The frame is
 /// right-handed, u x v = n. A non-finite or zero normal gives a non-finite frame, which the

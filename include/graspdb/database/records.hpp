@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// The grasp database's rows as plain records, one struct per table of the Columbia Grasp
-/// Database (CGDB) schema (`graspit.md` section 8), plus graspdb's own build jobs. Records
-/// are what the stores read and write; they hold no behaviour. Everything is SI: metres and
-/// radians (the CGDB text format converts to millimetres in its reader and writer only).
+/// Database (CGDB) schema (GraspIt!'s `src/DBase/DBPlanner/sql_database_manager.cpp`), plus
+/// graspdb's own build jobs. Records are what the stores read and write; they hold no
+/// behaviour. Everything is SI: metres and radians (the CGDB text format converts to
+/// millimetres in its reader and writer only).
 ///
 /// Ids are the tables' primary keys. A record inserted with `id == 0` gets a new id from the
 /// store; a record with a positive id keeps it (the text importer and merge rely on that).

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// `SqliteStore`: the grasp database in one SQLite 3 file, with the CGDB's tables and column
-/// names (`graspit.md` section 8) so that SQL written for the CGDB carries over, plus
-/// graspdb's own columns (prefixed the same way), its `build_job` table and a key/value
-/// `graspdb_meta` table.
+/// names (those GraspIt!'s `src/DBase/DBPlanner/sql_database_manager.cpp` queries), so that
+/// SQL written for the CGDB carries over, plus graspdb's own columns (prefixed the same way),
+/// its `build_job` table and a key/value `graspdb_meta` table.
 ///
 /// Units: the store keeps SI, metres and radians, in every column (the CGDB itself stores
 /// millimetres; the CGDB text format, `database/cgdb_text.hpp`, converts). Arrays are TEXT in

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `autograsp`: close the hand until every finger is stopped (GraspIt!'s `Hand::autoGrasp`,
-/// static mode; graspit.md section 6). Every DOF with a non-zero velocity factor closes
+/// static mode, in `src/robot.cpp`). Every DOF with a non-zero velocity factor closes
 /// toward its limit at a rate proportional to that factor; a link that touches the object
 /// (or another link) stops every joint from its chain's base up to it. A rigid DOF stops with
 /// any of its joints; a breakaway DOF (the Barrett fingers) keeps driving its free joints, so

@@ -7,7 +7,8 @@
 /// letting the distal link close on after the proximal one is stopped. The material policy
 /// sets the fingers' and palm's friction: `Barrett<Metal>` (mu 0.4), `Barrett<Rubber>` (1.0).
 ///
-/// Geometry: every link is the box bounding its GraspIt! body (graspit.md section 1), in the
+/// Geometry: every link is the box bounding its GraspIt! body (the vertex lists of
+/// `models/robots/Barrett/iv/*.iv`, referenced by `models/robots/Barrett/Barrett.xml`), in the
 /// same link frame, so the fingers close onto the palm's working surface (z = 0, the approach
 /// direction +z) as the real hand does. The palm is its bounding box below the working surface
 /// (x +-44.5 mm, y -64.4 .. 44.5 mm, z -82.9 .. 0 mm); its knuckle bosses, which rise 12.8 mm

@@ -7,7 +7,7 @@
 /// closes the flexion DOFs; the abductions (d0, d4, d8, d12) and the thumb base (d16, d17)
 /// have velocity 0 and keep the pre-grasp's values.
 ///
-/// Frames (graspit.md section 2). In the palm frame the fingers extend toward -x, the palm
+/// Frames (those of `HumanHand20DOF.xml`). In the palm frame the fingers extend toward -x, the palm
 /// faces -y (the approach direction), the index finger is at +z and the pinky at -z. A
 /// finger's base `T(p) Rx(-90 deg)` and its abduction row (a = 0, alpha = 90 deg) leave the
 /// finger at `Ry(abduction)` in palm axes, so flexion turns about the palm's z axis and a

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// The eigengrasp planner of the CGDB (GraspIt!'s multi-threaded GuidedPlanner, graspit.md
-/// section 5): a parent simulated annealing over pre-grasps (default schedule, guided energy,
-/// states within 0.3 of the avoid list illegal) collects seeds, the states whose energy crosses
-/// the seed threshold; children refine seeds with the strict schedule, biased toward their seed,
-/// on the autograsp energy, into form-closure grasps; each harvested pre-grasp joins the avoid
+/// The eigengrasp planner of the CGDB (GraspIt!'s multi-threaded GuidedPlanner,
+/// `src/EGPlanner/guidedPlanner.cpp`): a parent simulated annealing over pre-grasps (default
+/// schedule, guided energy, states within 0.3 of the avoid list illegal) collects seeds, the
+/// states whose energy crosses the seed threshold; children refine seeds with the strict
+/// schedule, biased toward their seed, on the autograsp energy, into form-closure grasps; each harvested pre-grasp joins the avoid
 /// list, and the parent's temperature resets when it sits on a seed it hands out.
 ///
 /// Determinism: the parent runs in batches of `parent_steps` steps; after each batch the best

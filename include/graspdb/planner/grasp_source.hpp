@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `GraspSource`: what the database-backed planner needs from a grasp database, as a concept,
-/// so the planner layer never includes a store (DESIGN.md section 3). A source offers its
+/// so the planner layer never includes a store. A source offers its
 /// models as neighbour candidates (`SourceModel`: classes, shape descriptor, principal frame,
 /// scaled versions) and, for a scaled model and a hand, the grasps stored for it. The SQLite
 /// store models it (`database/store_grasp_source.hpp`); so does `InMemoryGraspSource`, for

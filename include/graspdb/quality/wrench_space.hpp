@@ -22,8 +22,8 @@ namespace graspdb {
 
 /// The origin counts as strictly inside the GWS only if the largest origin-centred ball in
 /// the hull has a radius above `closure_margin * wrench_scale(wrenches)`. Closer to the
-/// boundary the answer is decided by rounding (DESIGN.md section 8), so form closure, epsilon
-/// and the fast and Qhull paths all use this one definition and agree.
+/// boundary the answer is decided by rounding, so form closure, epsilon and the fast and
+/// Qhull paths all use this one definition and agree.
 inline constexpr double closure_margin = 1e-10;
 
 /// The largest wrench norm: the scale every tolerance of the metrics is relative to.

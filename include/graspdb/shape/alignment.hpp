@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// PCA alignment of a new model to a database neighbour (Goldfeder et al., ICRA 2009,
-/// Algorithm 1: "align alpha and n_i using PCA, co-locate the centres of mass"; graspit.md
-/// section 8: the CGDB's alignment is a rotation only, the translation comes from co-locating
-/// the centres of mass). Each model's frame for alignment is its centre of mass and its
+/// Algorithm 1: "align alpha and n_i using PCA, co-locate the centres of mass"; the CGDB's
+/// `alignment` table holds a rotation only, the translation comes from co-locating the
+/// centres of mass). Each model's frame for alignment is its centre of mass and its
 /// principal axes (`geometry/principal_axes.hpp`: surface PCA, axis signs by the third-moment
 /// rule, so the frame moves rigidly with the model). The alignment maps the neighbour's
 /// principal frame onto the model's: a point at principal coordinates u of the neighbour goes

@@ -2,7 +2,7 @@
 /// \file
 /// ICP refinement of a PCA alignment (the paper names poor alignment as the database
 /// planner's main loss and suggests ICP). Point-to-point, rotation only: the centres of mass
-/// stay co-located as in the CGDB's alignment (graspit.md section 8), and each iteration
+/// stay co-located as in the CGDB's `alignment` table (a rotation only), and each iteration
 /// solves the orthogonal Procrustes problem about the model's centre (Kabsch, by SVD).
 ///
 /// Points are sampled on the neighbour's surface (area-weighted, from a seed: deterministic),

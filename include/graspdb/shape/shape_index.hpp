@@ -5,7 +5,8 @@
 /// models with the smallest L2 distance between Zernike descriptors).
 ///
 /// Brute force: in 121 dimensions a k-d tree prunes almost nothing, and a pass over
-/// contiguous memory beats it (DESIGN.md section 8). Descriptors are stored in column blocks
+/// contiguous memory beats it (about 0.1 ms a query over 7,256 models, 7 ms over 100,000, on
+/// a 2-core machine). Descriptors are stored in column blocks
 /// of 16 coordinates (block b of every row, then block b + 1), and a row is abandoned as soon
 /// as its partial sum, checked after each block, exceeds the current k-th best squared
 /// distance. Zernike descriptors carry most of their weight in the low orders, which come
