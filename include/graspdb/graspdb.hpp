@@ -45,7 +45,6 @@
 #include "graspdb/quality/epsilon.hpp"
 #include "graspdb/quality/force_epsilon.hpp"
 #include "graspdb/quality/grasp_quality.hpp"
-#include "graspdb/quality/metric.hpp"
 #include "graspdb/quality/scratch.hpp"
 #include "graspdb/quality/status.hpp"
 #include "graspdb/quality/volume.hpp"

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "graspdb/quality/grasp_quality.hpp"
-#include "graspdb/quality/metric.hpp"
 #include "quality_support.hpp"
 
 namespace graspdb {
@@ -133,7 +132,6 @@ TEST(Degenerate, QhullErrorsAreSilentAndBecomeAStatus) {
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_FALSE(hull.ok());
-  EXPECT_NE(hull.exit_code(), 0);
 }
 
 TEST(Degenerate, WhereQhullFailsTheFastPathStillAnswers) {

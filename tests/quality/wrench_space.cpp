@@ -1,12 +1,11 @@
-// Specification of the wrench-space helpers and the metric policy: the L-infinity (Minkowski)
-// wrench space, the wrench scale, the QualityMetric models, and grasp_quality's volume policy.
+// Specification of the wrench-space helpers: the L-infinity (Minkowski) wrench space, the
+// wrench scale, and grasp_quality's volume policy.
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "graspdb/quality/grasp_quality.hpp"
-#include "graspdb/quality/metric.hpp"
 #include "graspdb/quality/wrench_space.hpp"
 #include "quality_support.hpp"
 
@@ -54,16 +53,6 @@ TEST(WrenchSpace, MinkowskiSumRefusesOversizedOrRaggedInput) {
   EXPECT_THROW(minkowski_wrench_space(w, 4, 63), Error);
   EXPECT_THROW(minkowski_wrench_space(w, 0), Error);
   EXPECT_TRUE(minkowski_wrench_space({}, 4).empty());
-}
-
-TEST(WrenchSpace, MetricModelsEvaluateTheirFunctions) {
-  static_assert(QualityMetric<Epsilon> && QualityMetric<Volume>);
-  const auto w = closure_set(4);
-  QualityScratch scratch;
-  EXPECT_EQ(Epsilon::evaluate(w, scratch), epsilon_quality(w, scratch).epsilon);
-  EXPECT_EQ(Volume::evaluate(w, scratch), wrench_space_volume(w));
-  EXPECT_EQ(Epsilon::name, "epsilon");
-  EXPECT_EQ(Volume::name, "volume");
 }
 
 TEST(GraspQuality, VolumeIsComputedOnlyWhenThePolicyAsks) {

@@ -53,10 +53,4 @@ inline double shape_gap(const AnyShape& a, const Pose& pose_a, const AnyShape& b
       a, b);
 }
 
-/// Whether the two shapes interpenetrate (touching at a single point does not count).
-inline bool shapes_overlap(const AnyShape& a, const Pose& pose_a, const AnyShape& b,
-                           const Pose& pose_b) noexcept {
-  return shape_gap(a, pose_a, b, pose_b, 0.0) < 0.0;
-}
-
 }  // namespace graspdb

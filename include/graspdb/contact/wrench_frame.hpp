@@ -21,14 +21,4 @@ struct WrenchFrame {
   double torque_scale = 1.0;
 };
 
-/// The wrench of the force `force` at `point` with the extra moment `torsion` (N m per unit
-/// normal force) about the unit normal `normal`, in `frame`.
-inline Wrench contact_wrench(const Vec3& point, const Vec3& force, const Vec3& normal,
-                             double torsion, const WrenchFrame& frame) noexcept {
-  Wrench w;
-  w.head<3>() = force;
-  w.tail<3>() = ((point - frame.center).cross(force) + torsion * normal) / frame.torque_scale;
-  return w;
-}
-
 }  // namespace graspdb

@@ -229,8 +229,7 @@ inline void GeometricMoments::compute(const VoxelGrid& grid, const UnitBallFrame
         lo = static_cast<int>(std::clamp(std::ceil(c.z() - reach), 0.0, static_cast<double>(n)));
         hi = static_cast<int>(std::clamp(std::floor(c.z() + reach), -1.0, n - 1.0));
         const auto inside = [&](int k) {
-          const double z = (k - c.z()) * s;
-          return across + z * z <= 1.0;
+          return UnitBallFrame::in_unit_ball(Vec3(x, y, (k - c.z()) * s));
         };
         while (lo > 0 && inside(lo - 1)) --lo;
         while (lo < n && lo <= hi && !inside(lo)) ++lo;

@@ -56,9 +56,6 @@ class QhullHull {
 
   /// True when the hull was built.
   bool ok() const noexcept { return started_ && exit_code_ == 0; }
-  /// Qhull's exit code (`qh_ERRinput`, `qh_ERRsingular`, `qh_ERRprec`, ...), -1 if Qhull
-  /// could not even be started (out of memory).
-  int exit_code() const noexcept { return exit_code_; }
   /// The hull needed Q12 (wide merges): its volume is sound to the merge width, its facets
   /// are not exact enough for epsilon.
   bool wide() const noexcept { return wide_; }
@@ -74,13 +71,6 @@ class QhullHull {
          facet = facet->next) {
       f(static_cast<const double*>(facet->normal), static_cast<double>(facet->offset));
     }
-  }
-
-  /// The number of facets (after triangulation).
-  std::size_t facet_count() const noexcept {
-    std::size_t count = 0;
-    for_each_facet([&](const double*, double) { ++count; });
-    return count;
   }
 
  private:
