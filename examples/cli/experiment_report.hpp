@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "svg_plot.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/planner/leave_one_out.hpp"
 
 namespace graspdb::cli {
@@ -39,13 +39,13 @@ inline void write_experiment_files(const std::filesystem::path& dir, const Leave
     for (const MethodSummary& m : r.methods) cell(number(m.mean_epsilon[n]));
     csv += "\n";
   }
-  graspdb::detail::write_file_bytes(dir / "nth_best_epsilon.csv", csv);
+  graspdb::write_file_bytes(dir / "nth_best_epsilon.csv", csv);
   std::string times = "method,mean_seconds,mean_cpu_seconds,mean_grasps\n";
   for (const MethodSummary& m : r.methods) {
     times += m.name + "," + number(m.mean_seconds) + "," + number(m.mean_cpu_seconds) + "," +
              number(m.mean_grasps) + "\n";
   }
-  graspdb::detail::write_file_bytes(dir / "planning_time.csv", times);
+  graspdb::write_file_bytes(dir / "planning_time.csv", times);
   std::string per_model = "model,method,grasps,seconds,best_epsilon\n";
   for (const HeldOutModel& h : r.models) {
     for (std::size_t m = 0; m < r.methods.size(); ++m) {
@@ -54,10 +54,10 @@ inline void write_experiment_files(const std::filesystem::path& dir, const Leave
                    number(h.epsilons[m].empty() ? 0.0 : h.epsilons[m].front()) + "\n";
     }
   }
-  graspdb::detail::write_file_bytes(dir / "per_model.csv", per_model);
+  graspdb::write_file_bytes(dir / "per_model.csv", per_model);
   std::vector<PlotSeries> series;
   for (const MethodSummary& m : r.methods) series.push_back({m.name, m.mean_epsilon});
-  graspdb::detail::write_file_bytes(dir / "nth_best_epsilon.svg",
+  graspdb::write_file_bytes(dir / "nth_best_epsilon.svg",
                            line_plot_svg(title, "n (rank of the grasp)",
                                          "mean epsilon of the n-th best grasp", series));
 }

@@ -18,7 +18,7 @@
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/object_set.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/off.hpp"
 
 namespace graspdb::cli {
@@ -68,7 +68,7 @@ inline ObjectSetFiles write_object_set(const std::filesystem::path& out,
   files.classification = out / "generated.cla";
   files.manifest = out / "models.csv";
   write_cla(object_set_classification(files.models), files.classification);
-  graspdb::detail::write_file_bytes(files.manifest, manifest);
+  graspdb::write_file_bytes(files.manifest, manifest);
   return files;
 }
 

@@ -129,7 +129,7 @@ TEST(StlBinary, HeaderStartingWithSolidIsStillBinary) {
 
 TEST(StlBinary, AssimpSpiderMatchesItsRecordsCornerByCorner) {
   const auto path = test::mesh_file("assimp_spider_binary.stl");
-  const std::vector<char> raw = detail::read_file_bytes(path);
+  const std::vector<char> raw = read_file_bytes(path);
   const TriMesh mesh = read_stl(path);
   ASSERT_EQ(mesh.triangles.size(), 1368u);
   EXPECT_EQ(mesh.vertices.size(), 722u);
@@ -256,7 +256,7 @@ TEST(StlWrite, FileRoundTripAndNormals) {
   mesh.triangles = {Triangle{0, 1, 2}};
   const auto path = test::temp_file("round_trip.stl");
   write_stl(mesh, path);
-  const std::vector<char> raw = detail::read_file_bytes(path);
+  const std::vector<char> raw = read_file_bytes(path);
   ASSERT_EQ(raw.size(), 134u);
   float normal[3];
   std::memcpy(normal, raw.data() + 84, sizeof normal);

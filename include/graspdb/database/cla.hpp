@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
+#include "graspdb/core/file_bytes.hpp"
 
 namespace graspdb {
 
@@ -256,7 +256,7 @@ inline Classification parse_cla(std::string_view text, const std::string& input_
 
 /// Reads the `.cla` file at `path`; errors name the path.
 inline Classification read_cla(const std::filesystem::path& path) {
-  const std::vector<char> bytes = detail::read_file_bytes(path);
+  const std::vector<char> bytes = read_file_bytes(path);
   return parse_cla(std::string_view(bytes.data(), bytes.size()), path.string());
 }
 
@@ -279,7 +279,7 @@ inline std::string format_cla(const Classification& classification) {
 /// Writes `format_cla(classification)` to `path`; errors name the path.
 inline void write_cla(const Classification& classification, const std::filesystem::path& path) {
   detail::check_classification(classification, path.string());
-  detail::write_file_bytes(path, format_cla(classification));
+  write_file_bytes(path, format_cla(classification));
 }
 
 /// The path of class `name` from the root, its ancestors' names joined by '/'

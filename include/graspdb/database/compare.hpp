@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/number_text.hpp"
 #include "graspdb/database/detail/field_text.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"

@@ -33,7 +33,7 @@
 #include "graspdb/core/types.hpp"
 #include "graspdb/database/cla.hpp"
 #include "graspdb/database/graspable_size.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
 #include "graspdb/geometry/principal_axes.hpp"
@@ -190,7 +190,7 @@ inline PreparedModel prepare_model(const ModelFile& file, std::span<const double
   PreparedModel m;
   m.file = file;
   try {
-    const std::vector<char> bytes = detail::read_file_bytes(file.path);
+    const std::vector<char> bytes = read_file_bytes(file.path);
     m.digest = detail::fnv1a(bytes);
     const TriMesh mesh = load_mesh(file.path);
     validate(mesh, file.path.string());

@@ -15,8 +15,8 @@
 #include <system_error>
 #include <vector>
 
+#include "graspdb/core/number_text.hpp"
 #include "graspdb/core/types.hpp"
-#include "graspdb/geometry/io/detail/number_format.hpp"
 
 namespace graspdb::detail {
 

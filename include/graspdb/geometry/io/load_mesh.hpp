@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "graspdb/core/error.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/stl_reader.hpp"
 #include "graspdb/geometry/io/detail/text_cursor.hpp"
 #include "graspdb/geometry/io/obj.hpp"
@@ -102,7 +102,7 @@ inline TriMesh parse_mesh(std::span<const char> bytes, const std::string& input_
 /// Reads the mesh file at `path` in any supported format (see `parse_mesh`); errors name the
 /// path ("cannot open" when it is missing).
 inline TriMesh load_mesh(const std::filesystem::path& path) {
-  return parse_mesh(detail::read_file_bytes(path), path.string());
+  return parse_mesh(read_file_bytes(path), path.string());
 }
 
 }  // namespace graspdb

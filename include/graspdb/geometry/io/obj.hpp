@@ -14,8 +14,8 @@
 #include <span>
 #include <string>
 
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
-#include "graspdb/geometry/io/detail/number_format.hpp"
+#include "graspdb/core/file_bytes.hpp"
+#include "graspdb/core/number_text.hpp"
 #include "graspdb/geometry/io/detail/obj_reader.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
@@ -30,7 +30,7 @@ inline TriMesh parse_obj(std::span<const char> bytes, const std::string& input_n
 
 /// Reads the OBJ file at `path`; errors name the path ("cannot open" when it is missing).
 inline TriMesh read_obj(const std::filesystem::path& path) {
-  return parse_obj(detail::read_file_bytes(path), path.string());
+  return parse_obj(read_file_bytes(path), path.string());
 }
 
 /// The OBJ text of `mesh`: a comment line (so that even an empty mesh is a non-empty file),
@@ -44,7 +44,7 @@ inline std::string format_obj(const TriMesh& mesh) {
     out += 'v';
     for (int k = 0; k < 3; ++k) {
       out += ' ';
-      detail::append_double(out, p[k]);
+      append_double(out, p[k]);
     }
     out += '\n';
   }
@@ -52,7 +52,7 @@ inline std::string format_obj(const TriMesh& mesh) {
     out += 'f';
     for (std::uint32_t index : t) {
       out += ' ';
-      detail::append_unsigned(out, std::uint64_t{index} + 1);
+      append_unsigned(out, std::uint64_t{index} + 1);
     }
     out += '\n';
   }
@@ -62,7 +62,7 @@ inline std::string format_obj(const TriMesh& mesh) {
 /// Writes `format_obj(mesh)` to `path`; errors name the path.
 inline void write_obj(const TriMesh& mesh, const std::filesystem::path& path) {
   validate(mesh, path.string());
-  detail::write_file_bytes(path, format_obj(mesh));
+  write_file_bytes(path, format_obj(mesh));
 }
 
 }  // namespace graspdb

@@ -15,8 +15,8 @@
 #include <span>
 #include <string>
 
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
-#include "graspdb/geometry/io/detail/number_format.hpp"
+#include "graspdb/core/file_bytes.hpp"
+#include "graspdb/geometry/io/detail/ascii_mesh_body.hpp"
 #include "graspdb/geometry/io/detail/off_reader.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
@@ -32,7 +32,7 @@ inline TriMesh parse_off(std::span<const char> bytes, const std::string& input_n
 
 /// Reads the OFF file at `path`; errors name the path ("cannot open" when it is missing).
 inline TriMesh read_off(const std::filesystem::path& path) {
-  return parse_off(detail::read_file_bytes(path), path.string());
+  return parse_off(read_file_bytes(path), path.string());
 }
 
 /// The OFF text of `mesh`: `OFF`, the counts, one vertex per line in the shortest decimal
@@ -41,9 +41,9 @@ inline TriMesh read_off(const std::filesystem::path& path) {
 inline std::string format_off(const TriMesh& mesh) {
   validate(mesh, "format_off");
   std::string out = "OFF\n";
-  detail::append_unsigned(out, mesh.vertices.size());
+  append_unsigned(out, mesh.vertices.size());
   out += ' ';
-  detail::append_unsigned(out, mesh.triangles.size());
+  append_unsigned(out, mesh.triangles.size());
   out += " 0\n";
   detail::append_ascii_mesh_body(out, mesh);
   return out;
@@ -52,7 +52,7 @@ inline std::string format_off(const TriMesh& mesh) {
 /// Writes `format_off(mesh)` to `path`; errors name the path.
 inline void write_off(const TriMesh& mesh, const std::filesystem::path& path) {
   validate(mesh, path.string());
-  detail::write_file_bytes(path, format_off(mesh));
+  write_file_bytes(path, format_off(mesh));
 }
 
 }  // namespace graspdb

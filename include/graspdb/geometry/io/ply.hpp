@@ -17,9 +17,9 @@
 #include <span>
 #include <string>
 
+#include "graspdb/core/file_bytes.hpp"
+#include "graspdb/geometry/io/detail/ascii_mesh_body.hpp"
 #include "graspdb/geometry/io/detail/byte_order.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
-#include "graspdb/geometry/io/detail/number_format.hpp"
 #include "graspdb/geometry/io/detail/ply_ascii_body.hpp"
 #include "graspdb/geometry/io/detail/ply_binary_body.hpp"
 #include "graspdb/geometry/io/detail/ply_counts.hpp"
@@ -50,7 +50,7 @@ inline TriMesh parse_ply(std::span<const char> bytes, const std::string& input_n
 
 /// Reads the PLY file at `path`; errors name the path ("cannot open" when it is missing).
 inline TriMesh read_ply(const std::filesystem::path& path) {
-  return parse_ply(detail::read_file_bytes(path), path.string());
+  return parse_ply(read_file_bytes(path), path.string());
 }
 
 /// The PLY file of `mesh` in `encoding`: vertices as `property double x, y, z` (binary: the
@@ -63,9 +63,9 @@ inline std::string format_ply(const TriMesh& mesh,
   std::string out = "ply\nformat ";
   out += ply_format_keyword(encoding);
   out += " 1.0\ncomment written by graspdb\nelement vertex ";
-  detail::append_unsigned(out, mesh.vertices.size());
+  append_unsigned(out, mesh.vertices.size());
   out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
-  detail::append_unsigned(out, mesh.triangles.size());
+  append_unsigned(out, mesh.triangles.size());
   out += "\nproperty list uchar uint vertex_indices\nend_header\n";
   if (encoding == PlyEncoding::ascii) {
     detail::append_ascii_mesh_body(out, mesh);
@@ -87,7 +87,7 @@ inline std::string format_ply(const TriMesh& mesh,
 inline void write_ply(const TriMesh& mesh, const std::filesystem::path& path,
                       PlyEncoding encoding = PlyEncoding::binary_little_endian) {
   validate(mesh, path.string());
-  detail::write_file_bytes(path, format_ply(mesh, encoding));
+  write_file_bytes(path, format_ply(mesh, encoding));
 }
 
 }  // namespace graspdb

@@ -19,8 +19,8 @@
 #include <string>
 #include <string_view>
 
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/byte_order.hpp"
-#include "graspdb/geometry/io/detail/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/stl_reader.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
@@ -46,7 +46,7 @@ inline TriMesh parse_stl(std::span<const char> bytes, const std::string& input_n
 
 /// Reads the STL file at `path`; errors name the path ("cannot open" when it is missing).
 inline TriMesh read_stl(const std::filesystem::path& path) {
-  return parse_stl(detail::read_file_bytes(path), path.string());
+  return parse_stl(read_file_bytes(path), path.string());
 }
 
 /// The binary STL of `mesh` with `header` (at most 80 bytes, zero-padded) as its header:
@@ -85,7 +85,7 @@ inline std::string format_stl(const TriMesh& mesh,
 /// Writes `format_stl(mesh)` to `path`; errors name the path.
 inline void write_stl(const TriMesh& mesh, const std::filesystem::path& path) {
   validate(mesh, path.string());
-  detail::write_file_bytes(path, format_stl(mesh));
+  write_file_bytes(path, format_stl(mesh));
 }
 
 }  // namespace graspdb

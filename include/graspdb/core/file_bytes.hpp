@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Whole-file reads and writes for the mesh readers and writers: one fread into one buffer,
-/// one fwrite from one buffer, and errors that name the path.
+/// Whole-file reads and writes, for every reader and writer of graspdb's files (meshes, `.cla`
+/// and label tables, reports): one fread into one buffer, one fwrite from one buffer, and
+/// errors that name the path.
 
 #include <cerrno>
 #include <cstdio>
@@ -14,7 +15,9 @@
 
 #include "graspdb/core/error.hpp"
 
-namespace graspdb::detail {
+namespace graspdb {
+
+namespace detail {
 
 struct FileCloser {
   void operator()(std::FILE* file) const noexcept { std::fclose(file); }
@@ -25,14 +28,16 @@ inline std::string errno_message() {
   return std::generic_category().message(errno);
 }
 
+}  // namespace detail
+
 /// The bytes of the file at `path`. Throws `Error(path, "", "cannot open: ...")` when the file
 /// is missing, unreadable or a directory, and "read failed: ..." on an I/O error.
 inline std::vector<char> read_file_bytes(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(name, "", "cannot open: is a directory");
-  FileHandle file(std::fopen(name.c_str(), "rb"));
-  if (!file) throw Error(name, "", "cannot open: " + errno_message());
+  detail::FileHandle file(std::fopen(name.c_str(), "rb"));
+  if (!file) throw Error(name, "", "cannot open: " + detail::errno_message());
   std::vector<char> bytes;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > 0) {
@@ -44,7 +49,7 @@ inline std::vector<char> read_file_bytes(const std::filesystem::path& path) {
   for (std::size_t got; (got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0;) {
     bytes.insert(bytes.end(), chunk, chunk + got);
   }
-  if (std::ferror(file.get())) throw Error(name, "", "read failed: " + errno_message());
+  if (std::ferror(file.get())) throw Error(name, "", "read failed: " + detail::errno_message());
   return bytes;
 }
 
@@ -52,12 +57,12 @@ inline std::vector<char> read_file_bytes(const std::filesystem::path& path) {
 /// file cannot be created or written.
 inline void write_file_bytes(const std::filesystem::path& path, std::string_view bytes) {
   const std::string name = path.string();
-  FileHandle file(std::fopen(name.c_str(), "wb"));
-  if (!file) throw Error(name, "", "cannot open for writing: " + errno_message());
+  detail::FileHandle file(std::fopen(name.c_str(), "wb"));
+  if (!file) throw Error(name, "", "cannot open for writing: " + detail::errno_message());
   if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
-    throw Error(name, "", "write failed: " + errno_message());
+    throw Error(name, "", "write failed: " + detail::errno_message());
   }
-  if (std::fclose(file.release()) != 0) throw Error(name, "", "write failed: " + errno_message());
+  if (std::fclose(file.release()) != 0) throw Error(name, "", "write failed: " + detail::errno_message());
 }
 
-}  // namespace graspdb::detail
+}  // namespace graspdb
