@@ -40,7 +40,7 @@ set(GRASPDB_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/graspdb/cmake)
 install(EXPORT graspdbTargets NAMESPACE graspdb:: DESTINATION ${GRASPDB_CMAKE_DIR})
 configure_package_config_file(cmake/graspdbConfig.cmake.in
   ${PROJECT_BINARY_DIR}/graspdbConfig.cmake
-  INSTALL_DESTINATION ${GRASPDB_CMAKE_DIR})
+  INSTALL_DESTINATION ${GRASPDB_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/graspdbConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/graspdbConfig.cmake

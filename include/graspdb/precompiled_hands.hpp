@@ -1,11 +1,12 @@
 #pragma once
 /// \file
-/// The hand algorithms of the four registered hands (barrett-metal, barrett-rubber, human,
-/// human-cgdb) compiled once instead of in every translation unit that uses them.
+/// The hand algorithms of the registered hands (GRASPDB_REGISTERED_HANDS in
+/// <graspdb/hand/registry.hpp>) compiled once instead of in every translation unit that uses
+/// them.
 ///
 /// graspdb is header-only, so each file that plans, closes or rates a grasp instantiates the
 /// whole chain (collision, motion, autograsp, contacts, wrench space, annealing, polishing)
-/// for every hand it names; through `with_hand` that is all four, a minute or more of
+/// for every hand it names; through `with_hand` that is every registered hand, a minute or more of
 /// compilation per file. Including this header declares those instantiations `extern`: the
 /// file then compiles only its own code and links the one copy built by the library that
 /// `graspdb_add_precompiled_hands(<target>)` (CMake, shipped with the package) creates from
@@ -16,16 +17,18 @@
 /// Hand policies of your own are not affected: their algorithms instantiate as usual.
 
 #include "graspdb/hand/autograsp.hpp"
-#include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/grasp_contacts.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/database_planner.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
 #include "graspdb/planner/polish.hpp"
+#include "graspdb/testing/autograsp_stepped.hpp"
 
 /// The explicit instantiations of the hand algorithms for the hand policy `H`: `EXTERN` is
 /// `extern` for the declarations every consumer sees, empty for the library's definitions.
@@ -52,6 +55,9 @@
   EXTERN template GraspQuality hand_grasp_quality<H>(const Hand<H>&, const Object&,                \
                                                      std::span<const Contact>, HandScratch<H>&,    \
                                                      VolumePolicy);                                \
+  EXTERN template DevelopedGrasp<H> develop_grasp<H>(const Hand<H>&, const HandState<H>&,          \
+                                                     const Object&, HandScratch<H>&,               \
+                                                     const DevelopOptions&);                       \
   EXTERN template EigengraspPlannerResult plan_eigengrasp<H>(const Hand<H>&, const Object&,        \
                                                              const EigengraspPlannerOptions&);     \
   EXTERN template PolishResult polish_grasp<H>(const Hand<H>&, const Object&,                      \
@@ -63,9 +69,13 @@
 
 namespace graspdb {
 
-GRASPDB_HAND_ALGORITHMS(extern, Barrett<Metal>);
-GRASPDB_HAND_ALGORITHMS(extern, Barrett<Rubber>);
-GRASPDB_HAND_ALGORITHMS(extern, Human);
-GRASPDB_HAND_ALGORITHMS(extern, HumanCgdb);
+#define GRASPDB_DETAIL_EXTERN_HAND_ALGORITHMS(H) GRASPDB_HAND_ALGORITHMS(extern, H);
+GRASPDB_REGISTERED_HANDS(GRASPDB_DETAIL_EXTERN_HAND_ALGORITHMS)
+#undef GRASPDB_DETAIL_EXTERN_HAND_ALGORITHMS
+
+/// The registered hand at position `I` of GRASPDB_REGISTERED_HANDS (the library's translation
+/// unit `I` instantiates its algorithms).
+template <std::size_t I>
+using RegisteredHand = detail::HandAt<I, RegisteredHands>::type;
 
 }  // namespace graspdb

@@ -7,6 +7,7 @@
 /// generic lambda runs for any hand.
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,9 +19,42 @@
 
 namespace graspdb {
 
+/// The registered hand policies, in registry order: the one list of them. `X(H)` is applied
+/// to each policy type `H`; with_hand(), hand_names and the precompiled hands
+/// (<graspdb/precompiled_hands.hpp>, CMake's graspdb_add_precompiled_hands) all expand it.
+#define GRASPDB_REGISTERED_HANDS(X) X(Barrett<Metal>) X(Barrett<Rubber>) X(Human) X(HumanCgdb)
+
+namespace detail {
+template <HandModel... H>
+struct HandList {
+  static constexpr std::size_t size = sizeof...(H);
+  static constexpr std::array<std::string_view, size> names{H::name...};
+};
+template <class... H>
+struct HandListAfterFirst;
+template <class First, HandModel... H>
+struct HandListAfterFirst<First, H...> {
+  using type = HandList<H...>;
+};
+template <std::size_t I, class List>
+struct HandAt;
+template <std::size_t I, HandModel First, HandModel... Rest>
+struct HandAt<I, HandList<First, Rest...>> : HandAt<I - 1, HandList<Rest...>> {};
+template <HandModel First, HandModel... Rest>
+struct HandAt<0, HandList<First, Rest...>> {
+  using type = First;
+};
+#define GRASPDB_DETAIL_LIST_ITEM(H) , H
+}  // namespace detail
+
+/// The registered hand policies as a type list (`HandList<H...>`).
+using RegisteredHands =
+    detail::HandListAfterFirst<void GRASPDB_REGISTERED_HANDS(GRASPDB_DETAIL_LIST_ITEM)>::type;
+#undef GRASPDB_DETAIL_LIST_ITEM
+
 /// The known hand names, in registry order.
-inline constexpr std::array<std::string_view, 4> hand_names{
-    Barrett<Metal>::name, Barrett<Rubber>::name, Human::name, HumanCgdb::name};
+inline constexpr std::array<std::string_view, RegisteredHands::size> hand_names =
+    RegisteredHands::names;
 
 /// The one `Hand<H>` of each policy, built on first use (thread-safe) and shared.
 template <HandModel H>
@@ -29,17 +63,25 @@ const Hand<H>& shared_hand() {
   return hand;
 }
 
+namespace detail {
+template <class F, HandModel First, HandModel... Rest>
+decltype(auto) with_hand_among(HandList<First, Rest...>, std::string_view name, F&& f) {
+  if (name == First::name) return std::forward<F>(f)(shared_hand<First>());
+  if constexpr (sizeof...(Rest) > 0) {
+    return with_hand_among(HandList<Rest...>{}, name, std::forward<F>(f));
+  } else {
+    std::string known;
+    for (const std::string_view n : hand_names) known += (known.empty() ? "" : ", ") + std::string(n);
+    throw Error("hand '" + std::string(name) + "'", "name", "unknown hand; known hands: " + known);
+  }
+}
+}  // namespace detail
+
 /// Calls `f(shared_hand<H>())` for the hand named `name` and returns its result (the same
 /// type for every hand). Throws `Error` naming the unknown hand and listing the known ones.
 template <class F>
 decltype(auto) with_hand(std::string_view name, F&& f) {
-  if (name == Barrett<Metal>::name) return std::forward<F>(f)(shared_hand<Barrett<Metal>>());
-  if (name == Barrett<Rubber>::name) return std::forward<F>(f)(shared_hand<Barrett<Rubber>>());
-  if (name == Human::name) return std::forward<F>(f)(shared_hand<Human>());
-  if (name == HumanCgdb::name) return std::forward<F>(f)(shared_hand<HumanCgdb>());
-  std::string known;
-  for (const std::string_view n : hand_names) known += (known.empty() ? "" : ", ") + std::string(n);
-  throw Error("hand '" + std::string(name) + "'", "name", "unknown hand; known hands: " + known);
+  return detail::with_hand_among(RegisteredHands{}, name, std::forward<F>(f));
 }
 
 /// Whether `name` is a known hand.
