@@ -19,7 +19,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "hand_report.hpp"
+#include "grasp_report.hpp"
 #include "json.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
@@ -28,16 +28,6 @@
 #include "graspdb/precompiled_hands.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-/// A pose and its DOFs as the shared JSON shape (DESIGN.md section 5).
-void write_hand_pose(JsonWriter& json, const Pose& pose, const std::vector<double>& dofs) {
-  write_pose(json, pose);
-  json.field("joints", dofs);
-}
-
-}  // namespace
 
 int run_eigengrasp(const Words& words) {
   const Arguments args(
@@ -86,17 +76,8 @@ int run_eigengrasp(const Words& words) {
       json.field("hand", hand.name()).field("mesh", object.name());
       json.key("grasps").begin_array();
       for (const Grasp& g : result.grasps) {
-        json.begin_object();
-        json.key("pregrasp").begin_object();
-        write_hand_pose(json, g.pregrasp_pose, g.pregrasp_dofs);
-        json.field("eigen", g.pregrasp_eigen);
-        json.end_object();
-        json.key("grasp").begin_object();
-        write_hand_pose(json, g.grasp_pose, g.grasp_dofs);
-        json.field("joint_angles", g.grasp_joints);
-        json.end_object();
-        write_contacts(json, hand, g.contacts);
-        json.field("epsilon", g.epsilon).field("volume", g.volume).field("energy", g.energy);
+        begin_grasp_json(json, hand, g);
+        json.field("energy", g.energy);
         json.end_object();
       }
       json.end_array();

@@ -57,11 +57,12 @@ int run_grasp(const Words& words) {
       json.field("hand", hand.name()).field("mesh", object.name());
       json.key("pregrasp").begin_object();
       write_pose(json, approached.state.pose);
-      json.field("joints", approached.state.dofs).field("eigen", a);
+      write_pregrasp_posture(json, approached.state.dofs, a);
       json.end_object();
       json.key("grasp").begin_object();
       write_pose(json, closed.state.pose);
-      json.field("joints", closed.state.dofs);
+      json.field("joints", closed.state.dofs);  // the DOF values' old name (dropped in 1.0)
+      json.field("dofs", closed.state.dofs).field("joint_values", closed.state.joints);
       json.end_object();
       write_contacts(json, hand, contacts);
       json.field("epsilon", q.epsilon).field("volume", q.volume);

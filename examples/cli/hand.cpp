@@ -29,7 +29,8 @@ int run_hand(const Words& words) {
       JsonWriter json;
       json.begin_object();
       json.field("hand", hand.name()).field("dof", Hand<H>::dof);
-      json.field("eigen", a).field("dofs", dofs).field("joints", joints);
+      json.field("eigen", a).field("dofs", dofs).field("joints", joints);  // joints: alias
+      json.field("joint_values", joints);
       json.key("links").begin_array();
       for (int k = 0; k < Hand<H>::link_count; ++k) {
         json.begin_object();

@@ -1,6 +1,6 @@
 #pragma once
-// JSON and table pieces shared by the subcommands that print hands and grasps (DESIGN.md
-// section 5): a pose is {"position": [x, y, z], "orientation": [w, x, y, z]} in metres, a
+// JSON and table pieces shared by the subcommands that print hands and grasps (README.md,
+// "The graspdb CLI"): a pose is {"position": [x, y, z], "orientation": [w, x, y, z]} in metres, a
 // contact {"point", "normal", "mu", "link"} with the inward normal and the link's name.
 
 #include <cstdio>
@@ -20,6 +20,22 @@ inline void write_pose(JsonWriter& json, const Pose& pose) {
   const Quat q(pose.linear());
   json.field("position", Vec3(pose.translation()));
   json.field("orientation", Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+}
+
+/// A pre-grasp's posture: `dofs` (the DOF values, rad or m) and `eigen` (the eigengrasp
+/// amplitudes), after `joints`, the DOF values under their old name (dropped in 1.0).
+template <class Dofs, class Amplitudes>
+void write_pregrasp_posture(JsonWriter& json, const Dofs& dofs, const Amplitudes& eigen) {
+  json.field("joints", dofs).field("eigen", eigen).field("dofs", dofs);
+}
+
+/// A grasp's posture: `dofs` (the DOF values) and `joint_values` (each joint's value, ratio
+/// times its DOF unless a breakaway clutch holds it), after their old names `joints` and
+/// `joint_angles` (dropped in 1.0).
+template <class Dofs, class JointValues>
+void write_grasp_posture(JsonWriter& json, const Dofs& dofs, const JointValues& joint_values) {
+  json.field("joints", dofs).field("joint_angles", joint_values);
+  json.field("dofs", dofs).field("joint_values", joint_values);
 }
 
 template <HandModel H>

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "arguments.hpp"
 #include "json.hpp"
@@ -14,11 +15,20 @@
 namespace graspdb::cli {
 
 /// The `--alignment pca|all|icp` flag (default pca): PCA, all four PCA candidates, PCA + ICP.
+/// It also takes each mode's `alignment_mode_name` (`pca_all_candidates`, `pca+icp`), the
+/// name the JSON reports, so a reported run can be repeated with its own value.
 inline AlignmentMode alignment_argument(const Arguments& args) {
+  struct Choice {
+    std::string_view flag_value;
+    AlignmentMode mode;
+  };
+  static constexpr Choice choices[] = {{"pca", AlignmentMode::pca},
+                                       {"all", AlignmentMode::pca_all_candidates},
+                                       {"icp", AlignmentMode::pca_icp}};
   const std::string alignment = args.value("--alignment").value_or("pca");
-  if (alignment == "pca") return AlignmentMode::pca;
-  if (alignment == "all") return AlignmentMode::pca_all_candidates;
-  if (alignment == "icp") return AlignmentMode::pca_icp;
+  for (const Choice& c : choices) {
+    if (alignment == c.flag_value || alignment == alignment_mode_name(c.mode)) return c.mode;
+  }
   throw UsageError("--alignment must be pca, all or icp, got '" + alignment + "'");
 }
 

@@ -16,8 +16,28 @@ function(graspdb_cli_test name status)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 
+# The new name and the old name of a JSON value hold the same value (json_same_values.cmake):
+# PAIRS "new.path=old.path|...", paths through object keys and array indices.
+function(graspdb_cli_same_values name)
+  cmake_parse_arguments(arg "" "PAIRS" "ARGS" ${ARGN})
+  string(REPLACE ";" "|" command "$<TARGET_FILE:graspdb_cli>;${arg_ARGS}")
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" "-DPAIRS=${arg_PAIRS}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/json_same_values.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
 # graspdb plan and graspdb experiment: plan.cmake (their own database fixture).
 include(${CMAKE_CURRENT_SOURCE_DIR}/plan.cmake)
+
+# JSON names: `dofs` (DOF values) and `joint_values` (joint values) beside their old names
+# `joints` and `joint_angles`, which hold the same values.
+graspdb_cli_same_values(json_names_hand PAIRS "joint_values=joints" ARGS hand human --eigen 0.5,-0.2 --json)
+graspdb_cli_same_values(json_names_grasp PAIRS "pregrasp.dofs=pregrasp.joints|grasp.dofs=grasp.joints"
+  ARGS grasp ${data}/sphere.off --scale 0.08 --hand barrett-rubber --pose 0,0,0.2,0,1,0,0 --eigen 0,-2 --json)
+graspdb_cli_same_values(json_names_eigengrasp
+  PAIRS "grasps.0.pregrasp.dofs=grasps.0.pregrasp.joints|grasps.0.grasp.dofs=grasps.0.grasp.joints|grasps.0.grasp.joint_values=grasps.0.grasp.joint_angles"
+  ARGS eigengrasp ${data}/sphere.off --scale 0.08 --hand barrett-rubber --grasps 1 --seed 3 --no-polish --json)
 
 # The cube of edge 2 centred at the origin: volume 8, area 24, inertia 8 (2^2 + 2^2) / 12.
 graspdb_cli_test(massprops_cube_json 0 ARGS massprops ${data}/cube.off --json
@@ -139,7 +159,7 @@ graspdb_cli_test(grasp_missing_file 1 ARGS grasp ${data}/absent.off --hand human
 # large ball (10 m) yields none before the time limit, which is not an error.
 graspdb_cli_test(eigengrasp_ball_json 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
   --hand barrett-rubber --grasps 2 --seed 3 --json
-  STDOUT "^{\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*sphere.off\",\"grasps\":\\[{\"pregrasp\":{\"position\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"orientation\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"joints\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"eigen\":\\[[-0-9.e]+,[-0-9.e]+\\]},\"grasp\":{\"position\":.*\"contacts\":\\[{\"point\":.*\"mu\":1,\"link\":.*\"epsilon\":0\\.[0-9]*[1-9].*},{\"pregrasp\".*\\],\"evaluations\":[1-9][0-9]*,\"seconds\":[0-9.e]+,\"status\":\"found\",\"seeds\":[1-9][0-9]*,\"refinements\":[1-9][0-9]*,.*\"epsilon_before_polish\":0\\.[0-9]+,\"epsilon_after_polish\":0\\.[0-9]+")
+  STDOUT "^{\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*sphere.off\",\"grasps\":\\[{\"pregrasp\":{\"position\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"orientation\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"joints\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"eigen\":\\[[-0-9.e]+,[-0-9.e]+\\],\"dofs\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\]},\"grasp\":{\"position\":.*\"contacts\":\\[{\"point\":.*\"mu\":1,\"link\":.*\"epsilon\":0\\.[0-9]*[1-9].*},{\"pregrasp\".*\\],\"evaluations\":[1-9][0-9]*,\"seconds\":[0-9.e]+,\"status\":\"found\",\"seeds\":[1-9][0-9]*,\"refinements\":[1-9][0-9]*,.*\"epsilon_before_polish\":0\\.[0-9]+,\"epsilon_after_polish\":0\\.[0-9]+")
 graspdb_cli_test(eigengrasp_human_table 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
   --hand human --grasps 1 --no-polish
   STDOUT "sphere.off with human: 1 grasps in [0-9.]+ s \\(found; [0-9]+ evaluations.*\n  rank +epsilon +volume +contacts")

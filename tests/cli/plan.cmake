@@ -22,6 +22,24 @@ graspdb_cli_test(plan_other_class_given 0 ARGS plan ${data}/cube.off --db ${plan
   --scale 0.03 --neighbours class --class box,primitive --json STDOUT "\"neighbours\":\\[{\"name\":\"m0\",")
 set_tests_properties(cli.plan_json cli.plan_class_from_tags cli.plan_unordered_table cli.plan_other_class_given
   PROPERTIES FIXTURES_REQUIRED cli_plan_db)
+# The new JSON names hold the values of the old ones; --alignment takes the name the JSON
+# reports for each mode, so a reported run repeats with its own value.
+graspdb_cli_same_values(json_names_plan
+  PAIRS "grasps.0.pregrasp.dofs=grasps.0.pregrasp.joints|grasps.0.grasp.dofs=grasps.0.grasp.joints|grasps.0.grasp.joint_values=grasps.0.grasp.joint_angles"
+  ARGS plan ${plan_models}/m1.off --db ${plan_db} --hand barrett-rubber --k 2 --json)
+set_tests_properties(cli.json_names_plan PROPERTIES FIXTURES_REQUIRED cli_plan_db)
+set(alignment_name_pca pca)
+set(alignment_name_all pca_all_candidates)
+set(alignment_name_icp pca+icp)
+foreach(alignment pca all icp)
+  add_test(NAME cli.plan_alignment_round_trip_${alignment}
+           COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:graspdb_cli>|plan|${plan_models}/m1.off|--db|${plan_db}|--hand|barrett-rubber|--k|1|--max-grasps|1"
+             -DALIGNMENT=${alignment} -DEXPECTED=${alignment_name_${alignment}}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/alignment_round_trip.cmake)
+  set_tests_properties(cli.plan_alignment_round_trip_${alignment} PROPERTIES LABELS cli
+                       FIXTURES_REQUIRED cli_plan_db)
+endforeach()
 graspdb_cli_test(plan_class_needs_class 1 ARGS plan ${data}/cube.off --db ${plan_db} --hand barrett-rubber
   --neighbours class STDERR "needs the mesh's class: give --class C")
 graspdb_cli_test(plan_unknown_hand 1 ARGS plan ${data}/cube.off --db ${plan_db} --hand shadow

@@ -1,0 +1,36 @@
+# Runs one CLI command with --json and checks that pairs of its keys hold the same value: a
+# new key and the old name it replaces (README.md lists the aliases).
+#   -DCOMMAND="exe|arg|..." -DPAIRS="a.0.b=a.0.c|..." (paths of object keys and array indices,
+#   dot-separated; pairs separated by |)
+string(REPLACE "|" ";" COMMAND "${COMMAND}")
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "exit status ${status}\nstdout: ${out}\nstderr: ${err}")
+endif()
+
+# The JSON text of the value at `path` in the output.
+function(json_at path result)
+  string(REPLACE "." ";" members "${path}")
+  string(JSON value ERROR_VARIABLE error GET "${out}" ${members})
+  if(error)
+    message(FATAL_ERROR "${path}: ${error}\n${out}")
+  endif()
+  set(${result} "${value}" PARENT_SCOPE)
+endfunction()
+
+string(REPLACE "|" ";" PAIRS "${PAIRS}")
+foreach(pair IN LISTS PAIRS)
+  if(NOT pair MATCHES "^([^=]+)=([^=]+)$")
+    message(FATAL_ERROR "malformed pair '${pair}'")
+  endif()
+  set(new_path "${CMAKE_MATCH_1}")
+  set(old_path "${CMAKE_MATCH_2}")
+  json_at("${new_path}" new_value)
+  json_at("${old_path}" old_value)
+  if(NOT new_value STREQUAL old_value)
+    message(FATAL_ERROR "${new_path} holds ${new_value}, ${old_path} holds ${old_value}")
+  endif()
+  if(new_value MATCHES "^\\[ *\\]$")
+    message(FATAL_ERROR "${new_path} and ${old_path} are both empty: nothing compared")
+  endif()
+endforeach()
