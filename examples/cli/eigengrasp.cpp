@@ -1,11 +1,13 @@
 // graspdb eigengrasp MESH --hand H [--grasps N] [--time-limit S] [--seed N] [--threads N]
-// [--no-polish] [--scale S] [--child-quality epsilon|graspit] [--json]: scale the mesh by S
-// about its centre of mass (default 1), run the eigengrasp planner (planner/
-// eigengrasp_planner.hpp) until N form-closure grasps (default 15) or S seconds (default 1200,
-// the paper's cap), and print each grasp, best epsilon first: the pre-grasp (approach-frame
-// pose in the object frame, metres, w x y z quaternion; DOFs; eigengrasp amplitudes), the grasp
-// (pose and DOFs after approach and autograsp), its contacts (inward normals), epsilon, volume;
-// then the run statistics. Running out of time is not an error: exit 0, "status":"time_limit".
+// [--no-polish] [--scale S] [--child-quality epsilon|graspit] [--any-size] [--json]: scale the
+// mesh by S about its centre of mass (default 1), refuse it when it is far outside what the
+// hand can hold (object_size.hpp; --any-size warns and goes on), run the eigengrasp planner
+// (planner/eigengrasp_planner.hpp) until N form-closure grasps (default 15) or S seconds
+// (default 1200, the paper's cap), and print each grasp, best epsilon first: the pre-grasp
+// (approach-frame pose in the object frame, metres, w x y z quaternion; DOFs; eigengrasp
+// amplitudes), the grasp (pose, DOFs and joint values after approach and autograsp), its
+// contacts (inward normals), epsilon, volume; then the run statistics. Running out of time is
+// not an error: exit 0, "status":"time_limit".
 
 #include <unistd.h>
 
@@ -21,6 +23,7 @@
 #include "commands.hpp"
 #include "grasp_report.hpp"
 #include "json.hpp"
+#include "object_size.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
@@ -33,7 +36,7 @@ int run_eigengrasp(const Words& words) {
   const Arguments args(
       words,
       {"--hand", "--grasps", "--time-limit", "--seed", "--threads", "--scale", "--child-quality"},
-      {"--no-polish"});
+      {"--no-polish", any_size_flag});
   args.expect_positionals(1);
   const std::string path = args.positional(0, "MESH");
   const auto hand_name = args.value("--hand");
@@ -64,6 +67,7 @@ int run_eigengrasp(const Words& words) {
     object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
 
   return with_hand(*hand_name, [&](const auto& hand) {
+    check_object_size(hand, object, path, scale, args.has(any_size_flag));
     if (!args.json() && isatty(fileno(stderr)) != 0) {
       std::fprintf(stderr, "planning up to %d grasps for %.1f s at most...\n", options.grasps,
                    options.time_limit);

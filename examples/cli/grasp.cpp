@@ -1,8 +1,10 @@
 // graspdb grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D]
-// [--scale S] [--json]: scale the mesh by S about its centre of mass (default 1), place hand H's
-// approach frame at the pose (object frame, metres, w x y z quaternion) with
-// the posture of the eigengrasp amplitudes, approach up to D metres (default 0.5) until
-// contact, autograsp, and print the final DOFs, the contacts, epsilon, volume and closure.
+// [--scale S] [--any-size] [--json]: scale the mesh by S about its centre of mass (default 1),
+// refuse it when it is far outside what the hand can hold (object_size.hpp; --any-size warns
+// and goes on), place hand H's approach frame at the pose (object frame, metres, w x y z
+// quaternion) with the posture of the eigengrasp amplitudes, approach up to D metres (default
+// 0.5) until contact, autograsp, and print the final DOFs, the contacts, epsilon, volume and
+// closure.
 
 #include <cstdio>
 #include <string>
@@ -12,6 +14,7 @@
 #include "commands.hpp"
 #include "hand_report.hpp"
 #include "json.hpp"
+#include "object_size.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
@@ -26,7 +29,8 @@
 namespace graspdb::cli {
 
 int run_grasp(const Words& words) {
-  const Arguments args(words, {"--hand", "--pose", "--eigen", "--approach", "--scale"}, {});
+  const Arguments args(words, {"--hand", "--pose", "--eigen", "--approach", "--scale"},
+                       {any_size_flag});
   args.expect_positionals(1);
   const std::string path = args.positional(0, "MESH");
   const auto hand_name = args.value("--hand");
@@ -39,6 +43,7 @@ int run_grasp(const Words& words) {
   Object object = load_object(path);
   if (scale != 1.0) object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
   return with_hand(*hand_name, [&](const auto& hand) {
+    check_object_size(hand, object, path, scale, args.has(any_size_flag));
     using H = typename std::decay_t<decltype(hand)>::Policy;
     const auto a = parse_eigen<H>(args);
     HandScratch<H> scratch;

@@ -1,14 +1,15 @@
 // graspdb plan MESH --db FILE --hand H [--k 5] [--neighbours zernike|class|unordered]
 // [--class C1,C2] [--tau T] [--threads N] [--seed N] [--alignment pca|all|icp]
-// [--max-grasps N] [--scale S] [--json]: the database-backed planner (planner/
+// [--max-grasps N] [--scale S] [--any-size] [--json]: the database-backed planner (planner/
 // database_planner.hpp, Algorithm 1 of the paper) on a mesh, borrowing the grasps the
 // database stores for the mesh's k nearest neighbours. Zernike neighbours come from the
 // mesh's descriptor; class neighbours need the mesh's classes (finest first): --class, or the
 // tags of the database model whose geometry file MESH is; unordered neighbours are random
 // models of a similar size. A MESH that is a model of the database is planned for at its
 // graspable size (its rescale factor, times --scale); any other mesh is taken in metres,
-// times --scale. Prints the grasps best first (at most --max-grasps, default 15; 0: all)
-// with the neighbour each came from, then the statistics.
+// times --scale; a mesh far outside what the hand can hold is refused before planning, unless
+// --any-size (object_size.hpp). Prints the grasps best first (at most --max-grasps, default
+// 15; 0: all) with the neighbour each came from, then the statistics.
 
 #include <cstdint>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "commands.hpp"
 #include "grasp_report.hpp"
 #include "json.hpp"
+#include "object_size.hpp"
 #include "plan_report.hpp"
 #include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/sqlite_store.hpp"
@@ -54,7 +56,7 @@ int run_plan(const Words& words) {
   const Arguments args(words,
                        {"--db", "--hand", "--k", "--neighbours", "--class", "--tau", "--threads",
                         "--seed", "--alignment", "--max-grasps", "--scale"},
-                       {});
+                       {any_size_flag});
   args.expect_positionals(1);
   const std::string path = args.positional(0, "MESH");
   const auto db = args.value("--db");
@@ -85,6 +87,10 @@ int run_plan(const Words& words) {
   const Object object(known ? scaled_model_mesh(file_mesh, known->rescale, scale)
                             : (scale == 1.0 ? file_mesh : scaled_about_center_of_mass(file_mesh, scale)),
                       path);
+  with_hand(*hand_name, [&](const auto& hand) {
+    check_object_size(hand, object, path, scale, args.has(any_size_flag));
+    return 0;
+  });
   NeighbourQuery query;
   query.approximate_radius = object.approximate_radius();
   if (auto c = args.list("--class")) {

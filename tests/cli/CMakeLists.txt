@@ -39,6 +39,29 @@ graspdb_cli_same_values(json_names_eigengrasp
   PAIRS "grasps.0.pregrasp.dofs=grasps.0.pregrasp.joints|grasps.0.grasp.dofs=grasps.0.grasp.joints|grasps.0.grasp.joint_values=grasps.0.grasp.joint_angles"
   ARGS eigengrasp ${data}/sphere.off --scale 0.08 --hand barrett-rubber --grasps 1 --seed 3 --no-polish --json)
 
+# Sizes: a mesh far outside what the hand can hold (an approximate radius above the hand's
+# maximum aperture, 0.33 m for the Barrett hand, or below 1/40 of it) is refused before any
+# planning (exit 1, one line naming the mesh, its size, the hand's range and the --scale that
+# fits); --any-size turns that into a warning. The bundled bunny is not in metres.
+set(bunny_refused "^graspdb [a-z]+: [^\n]*bunny.off: size: approximate radius [0-9.]+ \\(max radius 7.97\\) at --scale 1 is far outside what barrett-rubber can hold \\(an approximate radius of 0.008[0-9]* to 0.32[0-9]* m; meshes are read in metres\\): try --scale 0.00[0-9]+, or --any-size to go on\n$")
+graspdb_cli_test(eigengrasp_bunny_not_in_metres 1 ARGS eigengrasp ${data}/bunny.off --hand barrett-rubber
+  STDERR "${bunny_refused}")
+graspdb_cli_test(grasp_bunny_not_in_metres 1 ARGS grasp ${data}/bunny.off --hand barrett-rubber
+  --pose 0,0,20,0,1,0,0 STDERR "${bunny_refused}")
+graspdb_cli_test(grasp_ball_too_small 1 ARGS grasp ${data}/sphere.off --scale 0.001 --hand human
+  --pose 0,0,0.2,0,1,0,0
+  STDERR "sphere.off: size: approximate radius 0.000497 \\(max radius 0.0005\\) at --scale 0.001 is far outside what human can hold \\(an approximate radius of 0.0061[0-9]* to 0.24[0-9]* m;.*: try --scale 0.078, or --any-size")
+graspdb_cli_test(eigengrasp_any_size_goes_on 0 ARGS eigengrasp ${data}/bunny.off --hand barrett-rubber
+  --any-size --time-limit 0.5 --json
+  STDOUT "\"grasps\":\\[\\],.*\"status\":\"time_limit\""
+  STDERR "^warning: [^\n]*bunny.off: size: approximate radius [^\n]*: try --scale 0.00[0-9]+\n")
+# The scale the refusal names fits: the same command with it plans.
+add_test(NAME cli.suggested_scale_fits
+         COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:graspdb_cli>|eigengrasp|${data}/bunny.off|--hand|barrett-rubber|--grasps|0"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/suggested_scale.cmake)
+set_tests_properties(cli.suggested_scale_fits PROPERTIES LABELS cli)
+
 # The cube of edge 2 centred at the origin: volume 8, area 24, inertia 8 (2^2 + 2^2) / 12.
 graspdb_cli_test(massprops_cube_json 0 ARGS massprops ${data}/cube.off --json
   STDOUT "\"volume\":8,\"area\":24,\"center_of_mass\":\\[0,0,0\\].*\"principal_moments\":\\[5.33333333333333[0-9]*,5.33333333333333[0-9]*,5.33333333333333[0-9]*\\],\"vertices\":8,\"triangles\":12,\"watertight\":true")
@@ -148,7 +171,7 @@ graspdb_cli_test(hand_bad_eigen 2 ARGS hand human --eigen 1,2,3 STDERR "--eigen 
 graspdb_cli_test(grasp_ball_json 0 ARGS grasp ${data}/sphere.off --scale 0.08 --hand barrett-rubber
   --pose 0,0,0.2,0,1,0,0 --eigen 0,-2 --json
   STDOUT "\"pregrasp\":{\"position\":.*\"grasp\":{.*\"contacts\":\\[{\"point\":.*\"link\":\"f3_distal\".*\"form_closure\":true.*\"collision_free\":true")
-graspdb_cli_test(grasp_inside 1 ARGS grasp ${data}/sphere.off --hand human --pose 0,0,0,1,0,0,0
+graspdb_cli_test(grasp_inside 1 ARGS grasp ${data}/sphere.off --scale 0.08 --hand human --pose 0,0,0,1,0,0,0
   STDERR "interpenetrates")
 graspdb_cli_test(grasp_missing_pose 2 ARGS grasp ${data}/sphere.off --hand human STDERR "missing --pose")
 graspdb_cli_test(grasp_missing_file 1 ARGS grasp ${data}/absent.off --hand human --pose 0,0,1,1,0,0,0
@@ -156,7 +179,8 @@ graspdb_cli_test(grasp_missing_file 1 ARGS grasp ${data}/absent.off --hand human
 
 # graspdb eigengrasp: the rubber Barrett finds two form-closure grasps of a 4 cm ball, each with
 # its pre-grasp (pose, DOFs, amplitudes), grasp, contacts and a positive epsilon; a far too
-# large ball (10 m) yields none before the time limit, which is not an error.
+# large ball (10 m), planned for all the same (--any-size), yields none before the time limit,
+# which is not an error.
 graspdb_cli_test(eigengrasp_ball_json 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
   --hand barrett-rubber --grasps 2 --seed 3 --json
   STDOUT "^{\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*sphere.off\",\"grasps\":\\[{\"pregrasp\":{\"position\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"orientation\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"joints\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"eigen\":\\[[-0-9.e]+,[-0-9.e]+\\],\"dofs\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\]},\"grasp\":{\"position\":.*\"contacts\":\\[{\"point\":.*\"mu\":1,\"link\":.*\"epsilon\":0\\.[0-9]*[1-9].*},{\"pregrasp\".*\\],\"evaluations\":[1-9][0-9]*,\"seconds\":[0-9.e]+,\"status\":\"found\",\"seeds\":[1-9][0-9]*,\"refinements\":[1-9][0-9]*,.*\"epsilon_before_polish\":0\\.[0-9]+,\"epsilon_after_polish\":0\\.[0-9]+")
@@ -167,8 +191,9 @@ graspdb_cli_test(eigengrasp_graspit_child 0 ARGS eigengrasp ${data}/sphere.off -
   --hand barrett-metal --grasps 1 --child-quality graspit --json
   STDOUT "\"status\":\"found\",.*\"child_quality\":\"graspit\",\"polish\":true,\"scale\":0.08}")
 graspdb_cli_test(eigengrasp_too_large 0 ARGS eigengrasp ${data}/sphere.off --scale 20
-  --hand barrett-metal --time-limit 2 --json
-  STDOUT "\"grasps\":\\[\\],.*\"status\":\"time_limit\",")
+  --hand barrett-metal --time-limit 2 --any-size --json
+  STDOUT "\"grasps\":\\[\\],.*\"status\":\"time_limit\","
+  STDERR "warning: .*sphere.off: size: approximate radius 9.95 \\(max radius 10\\) at --scale 20 ")
 graspdb_cli_test(eigengrasp_unknown_hand 1 ARGS eigengrasp ${data}/sphere.off --hand shadow
   STDERR "unknown hand; known hands:")
 graspdb_cli_test(eigengrasp_missing_file 1 ARGS eigengrasp ${data}/absent.off --hand human

@@ -40,8 +40,13 @@ foreach(alignment pca all icp)
   set_tests_properties(cli.plan_alignment_round_trip_${alignment} PROPERTIES LABELS cli
                        FIXTURES_REQUIRED cli_plan_db)
 endforeach()
-graspdb_cli_test(plan_class_needs_class 1 ARGS plan ${data}/cube.off --db ${plan_db} --hand barrett-rubber
-  --neighbours class STDERR "needs the mesh's class: give --class C")
+# A mesh far outside what the hand can hold is refused before the planner runs.
+graspdb_cli_test(plan_bunny_not_in_metres 1 ARGS plan ${data}/bunny.off --db ${plan_db} --hand barrett-rubber
+  STDERR "^graspdb plan: [^\n]*bunny.off: size: .* far outside what barrett-rubber can hold .*: try --scale 0.00[0-9]+, or --any-size to go on\n$")
+set_tests_properties(cli.plan_bunny_not_in_metres PROPERTIES FIXTURES_REQUIRED cli_plan_db)
+
+graspdb_cli_test(plan_class_needs_class 1 ARGS plan ${data}/cube.off --scale 0.03 --db ${plan_db}
+  --hand barrett-rubber --neighbours class STDERR "needs the mesh's class: give --class C")
 graspdb_cli_test(plan_unknown_hand 1 ARGS plan ${data}/cube.off --db ${plan_db} --hand shadow
   STDERR "hand 'shadow'.*unknown hand")
 set_tests_properties(cli.plan_class_needs_class cli.plan_unknown_hand PROPERTIES FIXTURES_REQUIRED cli_plan_db)
