@@ -1,59 +1,108 @@
-// graspdb: the command-line front end of the toolkit (DESIGN.md section 5). Exit status 0 on
-// success, 2 on bad usage, 1 on bad input, with a one-line reason on stderr.
+// graspdb: the command-line front end of the toolkit (README.md, "The graspdb CLI"). Exit
+// status 0 on success, 2 on bad usage, 1 on bad input, with a one-line reason on stderr;
+// `graspdb SUBCOMMAND --help` prints a subcommand's usage on stdout.
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "graspdb/core/error.hpp"
 
 namespace {
 
+/// One subcommand: its usage line (after "graspdb "), printed by `--help` and after every usage
+/// error, and what it does, printed by `--help`.
 struct Subcommand {
   std::string_view name;
   std::string_view usage;
+  std::string_view summary;
   int (*run)(const graspdb::cli::Words&);
 };
 
+/// The subcommands that grasp a mesh, whose `--help` also says how sizes are checked.
+constexpr std::string_view grasping_subcommands[] = {"grasp", "eigengrasp", "plan"};
+constexpr std::string_view mesh_size_note =
+    "MESH is read in metres; --scale S multiplies it about its centre of mass (0.001 for a mesh "
+    "in millimetres). A mesh far outside what the hand can hold is refused at once, naming the "
+    "--scale that fits; --any-size plans anyway (with a warning).";
+
 constexpr Subcommand subcommands[] = {
-    {"demo", "demo [--data DIR] [--json]", graspdb::cli::run_demo},
-    {"massprops", "massprops MESH [--scale S] [--json]", graspdb::cli::run_massprops},
+    {"demo",
+     "demo [--data DIR] [--out DIR] [--hands H1,H2,...] [--scales S1,S2,...] [--grasps N] "
+     "[--eigengrasp-seconds S] [--threads N] [--json]",
+     "The main job on the bundled data: a small labelled object set, its grasp database for "
+     "the hands at the four scales (OUT/demo.db, OUT defaults to ./graspdb-demo), a held-out "
+     "mug planned from it with each hand, and the leave-one-out experiment's plot.",
+     graspdb::cli::run_demo},
+    {"massprops", "massprops MESH [--scale S] [--json]",
+     "Volume, area, centre of mass, approximate and max radius, principal axes and moments, "
+     "counts and watertightness of a mesh.",
+     graspdb::cli::run_massprops},
     {"quality",
      "quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R] "
      "[--json]",
+     "Epsilon, volume, form closure and wrench count of the contacts in a CSV file with the "
+     "header px,py,pz,nx,ny,nz,mu (inward normals).",
      graspdb::cli::run_quality},
-    {"hand", "hand H [--eigen a1,a2] [--json]", graspdb::cli::run_hand},
+    {"hand", "hand H [--eigen a1,a2] [--json]",
+     "The DOFs, joint values, link poses (palm frame) and fingertip positions of hand H at an "
+     "eigengrasp amplitude vector (default: the eigengrasp origin).",
+     graspdb::cli::run_hand},
     {"grasp",
      "grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D] [--scale S] "
-     "[--json]",
+     "[--any-size] [--json]",
+     "Places hand H's approach frame at the pose (object frame, metres, w x y z quaternion), "
+     "approaches up to D metres until contact and autograsps: final DOFs, contacts, epsilon, "
+     "volume, form closure.",
      graspdb::cli::run_grasp},
     {"eigengrasp",
      "eigengrasp MESH --hand H [--grasps N] [--time-limit S] [--seed N] [--threads N] "
-     "[--no-polish] [--scale S] [--child-quality epsilon|graspit] [--json]",
+     "[--no-polish] [--scale S] [--child-quality epsilon|graspit] [--any-size] [--json]",
+     "Runs the eigengrasp planner until N form-closure grasps (default 15) or S seconds "
+     "(default 1200): each grasp's pre-grasp, grasp, contacts, epsilon and volume.",
      graspdb::cli::run_eigengrasp},
-    {"generate", "generate --out DIR [--count N] [--seed N] [--json]", graspdb::cli::run_generate},
+    {"generate", "generate --out DIR [--count N] [--seed N] [--json]",
+     "Writes the procedural labelled object set: OFF meshes in metres, the PSB-style class "
+     "file generated.cla and models.csv.",
+     graspdb::cli::run_generate},
     {"descriptor", "descriptor MESH [--resolution N] [--order N] [--json]",
-     graspdb::cli::run_descriptor},
-    {"stats", "stats --db FILE [--json]", graspdb::cli::run_stats},
-    {"export", "export --db FILE --out DIR [--json]", graspdb::cli::run_export},
-    {"import", "import DIR --db FILE [--json]", graspdb::cli::run_import},
-    {"merge", "merge SHARD... --db FILE [--json]", graspdb::cli::run_merge},
+     "The 3D Zernike descriptor of a mesh (121 values at order 20).", graspdb::cli::run_descriptor},
+    {"stats", "stats --db FILE [--json]",
+     "A database's models, scaled models, hands and grasps per hand (the paper's Table I), "
+     "jobs done and pending.",
+     graspdb::cli::run_stats},
+    {"export", "export --db FILE --out DIR [--json]",
+     "Writes a database as CGDB flat text, one file per table (millimetres, w x y z).",
+     graspdb::cli::run_export},
+    {"import", "import DIR --db FILE [--json]",
+     "Reads CGDB flat text into a new, empty database.", graspdb::cli::run_import},
+    {"merge", "merge SHARD... --db FILE [--json]",
+     "Combines shard databases into one, refusing conflicting rows.", graspdb::cli::run_merge},
     {"build",
      "build --models DIR --db FILE [--hands H1,H2,...] [--scales 0.75,1,1.25,1.5] [--grasps 15] "
      "[--time-limit S] [--threads N] [--seed N] [--shard I/N] [--json]",
+     "Builds or resumes the grasp database of the models in DIR; every model is first rescaled "
+     "to graspable size (an approximate radius of 3 to 8 cm), so any unit works.",
      graspdb::cli::run_build},
     {"plan",
      "plan MESH --db FILE --hand H [--k 5] [--neighbours zernike|class|unordered] [--class C] "
      "[--tau T] [--threads N] [--seed N] [--alignment pca|all|icp] [--max-grasps 15] [--scale S] "
-     "[--json]",
+     "[--any-size] [--json]",
+     "Database-backed planning: the grasps stored for the mesh's k nearest neighbours, moved "
+     "onto it and closed again, best epsilon first. A MESH that is a model of the database is "
+     "planned for at its graspable size; --alignment also takes the names the JSON reports "
+     "(pca_all_candidates, pca+icp).",
      graspdb::cli::run_plan},
     {"experiment",
      "experiment --db FILE --hand H --out DIR [--k 5] [--models N] [--eigengrasp-seconds S] "
      "[--ranks 15] [--seed N] [--threads N] [--alignment pca|all|icp] [--json]",
+     "The leave-one-out experiment over a database: the n-th best grasp's mean epsilon per "
+     "method as CSV files and an SVG plot in DIR.",
      graspdb::cli::run_experiment},
 };
 
@@ -62,6 +111,37 @@ void print_usage(std::FILE* stream) {
   for (const Subcommand& s : subcommands) {
     std::fprintf(stream, "  graspdb %.*s\n", static_cast<int>(s.usage.size()), s.usage.data());
   }
+  std::fprintf(stream, "\n`graspdb SUBCOMMAND --help` says what a subcommand does.\n");
+}
+
+/// `graspdb S --help`: the usage line and what the subcommand does, on stdout.
+int print_help(const Subcommand& s) {
+  std::printf("usage: graspdb %.*s\n\n%.*s\n", static_cast<int>(s.usage.size()), s.usage.data(),
+              static_cast<int>(s.summary.size()), s.summary.data());
+  if (std::find(std::begin(grasping_subcommands), std::end(grasping_subcommands), s.name) !=
+      std::end(grasping_subcommands)) {
+    std::printf("%.*s\n", static_cast<int>(mesh_size_note.size()), mesh_size_note.data());
+  }
+  return 0;
+}
+
+bool asks_for_help(const graspdb::cli::Words& words) {
+  return std::any_of(words.begin(), words.end(),
+                     [](const std::string& w) { return w == "-h" || w == "--help"; });
+}
+
+const Subcommand* find_subcommand(std::string_view name) {
+  for (const Subcommand& s : subcommands) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+int unknown_subcommand(std::string_view name) {
+  std::fprintf(stderr, "graspdb: unknown subcommand '%.*s'\n", static_cast<int>(name.size()),
+               name.data());
+  print_usage(stderr);
+  return 2;
 }
 
 }  // namespace
@@ -72,28 +152,26 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string_view name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") {
-    print_usage(stdout);
-    return 0;
-  }
   const graspdb::cli::Words words(argv + 2, argv + argc);
-  for (const Subcommand& s : subcommands) {
-    if (s.name != name) continue;
-    try {
-      return s.run(words);
-    } catch (const graspdb::cli::UsageError& e) {
-      std::fprintf(stderr, "graspdb %s: %s\nusage: graspdb %.*s\n", argv[1], e.what(),
-                   static_cast<int>(s.usage.size()), s.usage.data());
-      return 2;
-    } catch (const graspdb::Error& e) {
-      std::fprintf(stderr, "graspdb %s: %s\n", argv[1], e.what());
-      return 1;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "graspdb %s: %s\n", argv[1], e.what());
-      return 1;
+  if (name == "--help" || name == "-h" || name == "help") {
+    if (words.empty()) {
+      print_usage(stdout);
+      return 0;
     }
+    const Subcommand* s = find_subcommand(words.front());
+    return s ? print_help(*s) : unknown_subcommand(words.front());
   }
-  std::fprintf(stderr, "graspdb: unknown subcommand '%s'\n", argv[1]);
-  print_usage(stderr);
-  return 2;
+  const Subcommand* s = find_subcommand(name);
+  if (!s) return unknown_subcommand(name);
+  if (asks_for_help(words)) return print_help(*s);
+  try {
+    return s->run(words);
+  } catch (const graspdb::cli::UsageError& e) {
+    std::fprintf(stderr, "graspdb %s: %s\nusage: graspdb %.*s\n", argv[1], e.what(),
+                 static_cast<int>(s->usage.size()), s->usage.data());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graspdb %s: %s\n", argv[1], e.what());
+    return 1;
+  }
 }

@@ -30,6 +30,26 @@ endfunction()
 # graspdb plan and graspdb experiment: plan.cmake (their own database fixture).
 include(${CMAKE_CURRENT_SOURCE_DIR}/plan.cmake)
 
+# Every subcommand takes -h / --help: its usage line and what it does on stdout, exit 0, the
+# same usage line a usage error prints (exit 2); `graspdb --help` and `graspdb help` list them.
+foreach(subcommand demo massprops quality hand grasp eigengrasp generate descriptor stats export
+                   import merge build plan experiment)
+  graspdb_cli_test(help_${subcommand} 0 ARGS ${subcommand} --help
+    STDOUT "^usage: graspdb ${subcommand} [^\n]+\n\n[A-Z][^\n]+")
+endforeach()
+graspdb_cli_test(help_short_flag 0 ARGS eigengrasp -h STDOUT "^usage: graspdb eigengrasp MESH --hand H ")
+graspdb_cli_test(help_among_other_arguments 0 ARGS plan ${data}/cube.off --db absent.sqlite --help
+  STDOUT "^usage: graspdb plan MESH --db FILE --hand H ")
+graspdb_cli_test(help_lists_subcommands 0 ARGS --help
+  STDOUT "^usage: graspdb SUBCOMMAND .*\n  graspdb demo .*\n  graspdb experiment [^\n]*\n\n`graspdb SUBCOMMAND --help`")
+graspdb_cli_test(help_word_lists_subcommands 0 ARGS help STDOUT "\n  graspdb massprops MESH ")
+graspdb_cli_test(help_word_with_subcommand 0 ARGS help massprops
+  STDOUT "^usage: graspdb massprops MESH \\[--scale S\\]")
+graspdb_cli_test(help_of_unknown_subcommand 2 ARGS help teleport STDERR "unknown subcommand 'teleport'")
+graspdb_cli_test(usage_error_prints_the_usage 2 ARGS eigengrasp
+  STDERR "^graspdb eigengrasp: missing MESH\nusage: graspdb eigengrasp MESH --hand H \\[--grasps N\\]")
+graspdb_cli_test(no_subcommand 2 STDERR "^usage: graspdb SUBCOMMAND")
+
 # JSON names: `dofs` (DOF values) and `joint_values` (joint values) beside their old names
 # `joints` and `joint_angles`, which hold the same values.
 graspdb_cli_same_values(json_names_hand PAIRS "joint_values=joints" ARGS hand human --eigen 0.5,-0.2 --json)
