@@ -84,6 +84,7 @@ std::filesystem::path default_data_dir() {
                                                : std::filesystem::path(GRASPDB_INSTALLED_DATA_DIR);
 }
 
+/// Stage 1: every bundled mesh's mass properties and collision tree, and the time they took.
 void report_bundled_meshes(const std::filesystem::path& data, bool as_json, JsonWriter& json) {
   json.key("meshes").begin_array();
   if (!as_json) {
@@ -132,20 +133,32 @@ class DemoBuildLog final : public BuildObserver {
   bool terminal_;
 };
 
-}  // namespace
+/// The demo's settings, from its flags.
+struct DemoSettings {
+  std::filesystem::path data;
+  std::filesystem::path out;
+  bool as_json = false;
+  /// Database build settings (models in OUT/models).
+  BuildOptions build;
+  /// Threads of the planners in stages 4 and 5.
+  int planning_threads = 2;
+  /// The eigengrasp baseline's time per model in the leave-one-out experiment (s).
+  double eigengrasp_seconds = 3.0;
+};
 
-int run_demo(const Words& words) {
+DemoSettings parse_demo_arguments(const Words& words) {
   const Arguments args(words,
                        {"--data", "--out", "--hands", "--scales", "--grasps",
                         "--eigengrasp-seconds", "--threads"},
                        {});
   args.expect_positionals(0);
-  const std::filesystem::path data = args.value("--data").value_or(default_data_dir().string());
-  const std::filesystem::path out = args.value("--out").value_or("graspdb-demo");
+  DemoSettings settings;
+  settings.data = args.value("--data").value_or(default_data_dir().string());
+  settings.out = args.value("--out").value_or("graspdb-demo");
+  settings.as_json = args.json();
   const int threads = static_cast<int>(args.integer<std::int64_t>("--threads", 0, 0, 256));
-  const bool as_json = args.json();
-  BuildOptions build;
-  build.models = out / "models";
+  BuildOptions& build = settings.build;
+  build.models = settings.out / "models";
   build.hands = args.list("--hands").value_or(
       std::vector<std::string>{"barrett-rubber", "barrett-metal", "human"});
   if (auto scales = args.number_list("--scales")) build.scales = std::move(*scales);
@@ -153,28 +166,36 @@ int run_demo(const Words& words) {
   build.time_limit = 60.0;
   build.threads = threads;
   build.seed = demo_seed;
-  const double eigengrasp_seconds = args.number("--eigengrasp-seconds", 3.0);
-  if (!(eigengrasp_seconds >= 0.0)) throw UsageError("--eigengrasp-seconds must be non-negative");
-  const auto start = Clock::now();
+  settings.planning_threads = threads == 0 ? 2 : threads;
+  settings.eigengrasp_seconds = args.number("--eigengrasp-seconds", 3.0);
+  if (!(settings.eigengrasp_seconds >= 0.0)) {
+    throw UsageError("--eigengrasp-seconds must be non-negative");
+  }
+  return settings;
+}
 
-  JsonWriter json;
-  json.begin_object();
-  report_bundled_meshes(data, as_json, json);
-
-  // 2. The labelled set and the held-out model.
-  const ObjectSetFiles set = write_object_set(out / "models", demo_model_ids, demo_seed, false);
-  const ObjectSetFiles held = write_object_set(out / "held-out", std::array{held_out_id}, demo_seed, false);
+/// Stage 2: the labelled set in OUT/models and the held-out model in OUT/held-out; returns
+/// the held-out model's record.
+ObjectModel write_demo_object_sets(const DemoSettings& settings) {
+  const ObjectSetFiles set =
+      write_object_set(settings.out / "models", demo_model_ids, demo_seed, false);
+  const ObjectSetFiles held =
+      write_object_set(settings.out / "held-out", std::array{held_out_id}, demo_seed, false);
   const ObjectModel& held_model = held.models.front();
-  check_build_options(build);
-  if (!as_json) {
+  check_build_options(settings.build);
+  if (!settings.as_json) {
     std::printf("\n2. labelled object set: %zu models in %s, held out: %s (%s)\n",
-                set.models.size(), (out / "models").string().c_str(),
+                set.models.size(), (settings.out / "models").string().c_str(),
                 model_file_name(held_model.id).c_str(), held_model.class_path.c_str());
   }
+  return held_model;
+}
 
-  // 3. The database.
-  const std::filesystem::path db = out / "demo.db";
-  if (!as_json) {
+/// Stage 3: builds (or resumes) OUT/demo.db and reports its Table I; returns its path.
+std::filesystem::path build_demo_database(const DemoSettings& settings, JsonWriter& json) {
+  const BuildOptions& build = settings.build;
+  const std::filesystem::path db = settings.out / "demo.db";
+  if (!settings.as_json) {
     std::printf("\n3. grasp database %s: %zu hands x %zu scales, %d grasps per job\n",
                 db.string().c_str(), build.hands.size(), build.scales.size(), build.grasps);
   }
@@ -183,7 +204,7 @@ int run_demo(const Words& words) {
   BuildSummary summary;
   {
     SqliteStore store = SqliteStore::open(db, OpenMode::create);
-    DemoBuildLog log(as_json);
+    DemoBuildLog log(settings.as_json);
     summary = build_database(build, store, log);
   }
   const double build_seconds = seconds_since(build_start);
@@ -192,26 +213,32 @@ int run_demo(const Words& words) {
   json.key("database").begin_object().field("file", db.string());
   counts_json(json, counts);
   json.field("jobs_run", summary.jobs_run).field("build_seconds", build_seconds).end_object();
-  if (!as_json) {
+  if (!settings.as_json) {
     std::printf("  %zu jobs run in %.1f s; Table I:\n", summary.jobs_run, build_seconds);
     print_counts(counts, db.string());
   }
+  return db;
+}
 
-  // 4. The held-out mug with each hand.
-  const StoreGraspSource source(store);
-  const Object held_object(load_mesh(out / "held-out" / model_file_name(held_model.id)),
-                           model_file_name(held_model.id));
+/// Stage 4: the database planner on the held-out model with each hand, Zernike neighbours.
+void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& source,
+                         const ObjectModel& held_model, JsonWriter& json) {
+  const Object held_object(
+      load_mesh(settings.out / "held-out" / model_file_name(held_model.id)),
+      model_file_name(held_model.id));
   NeighbourQuery query;
   query.approximate_radius = held_object.approximate_radius();
   query.descriptor = zernike_descriptor(held_object);
   DatabasePlannerOptions planning;
-  planning.threads = threads == 0 ? 2 : threads;
+  planning.threads = settings.planning_threads;
   planning.max_results = 15;
-  if (!as_json) std::printf("\n4. database planner on the held-out %s (Zernike neighbours, k = %d)\n",
-                            held_model.category.c_str(), planning.k);
+  if (!settings.as_json) {
+    std::printf("\n4. database planner on the held-out %s (Zernike neighbours, k = %d)\n",
+                held_model.category.c_str(), planning.k);
+  }
   std::fflush(stdout);
   json.key("plans").begin_array();
-  for (const std::string& hand_name : build.hands) {
+  for (const std::string& hand_name : settings.build.hands) {
     with_hand(hand_name, [&](const auto& hand) {
       const DatabasePlanResult r =
           plan_from_database(hand, held_object, source, query, ByZernike{}, planning);
@@ -219,7 +246,7 @@ int run_demo(const Words& words) {
       plan_statistics_json(json, r, source.models());
       json.field("best_epsilon", r.grasps.empty() ? 0.0 : r.grasps.front().grasp.epsilon);
       json.end_object();
-      if (!as_json) {
+      if (!settings.as_json) {
         std::printf("  %s: %zu grasps (%d kept of %d transfers) in %.3f s\n", hand_name.c_str(),
                     r.grasps.size(), r.kept, r.transfers, r.seconds);
         print_plan_table(r, source.models(), 3);
@@ -228,22 +255,25 @@ int run_demo(const Words& words) {
     });
   }
   json.end_array();
+}
 
-  // 5. The leave-one-out experiment with the rubber Barrett hand.
-  const std::filesystem::path experiment = out / "experiment";
+/// Stage 5: the leave-one-out experiment with the first hand, files in OUT/experiment.
+void run_demo_experiment(const DemoSettings& settings, const StoreGraspSource& source,
+                         JsonWriter& json) {
+  const std::filesystem::path experiment = settings.out / "experiment";
   std::error_code ec;
   std::filesystem::create_directories(experiment, ec);
   if (!std::filesystem::is_directory(experiment)) {
     throw Error(experiment.string(), "", "cannot create the directory");
   }
   LeaveOneOutOptions loo;
-  loo.planner.threads = planning.threads;
+  loo.planner.threads = settings.planning_threads;
   loo.planner.volume = false;
   loo.ranks = 10;
-  loo.eigengrasp_seconds = eigengrasp_seconds;
-  loo.eigengrasp.threads = planning.threads;
-  const std::string& loo_hand = build.hands.front();
-  if (!as_json) {
+  loo.eigengrasp_seconds = settings.eigengrasp_seconds;
+  loo.eigengrasp.threads = settings.planning_threads;
+  const std::string& loo_hand = settings.build.hands.front();
+  if (!settings.as_json) {
     std::printf("\n5. leave-one-out experiment, %s, %zu models (eigengrasp planner: %.3g s each)\n",
                 loo_hand.c_str(), source.models().size(), loo.eigengrasp_seconds);
   }
@@ -260,19 +290,35 @@ int run_demo(const Words& words) {
       json.field("mean_seconds", m.mean_seconds).end_object();
     }
     json.end_array().end_object();
-    if (!as_json) {
+    if (!settings.as_json) {
       print_experiment_table(r);
       std::printf("  plot: %s\n", (experiment / "nth_best_epsilon.svg").string().c_str());
     }
     return 0;
   });
+}
+
+}  // namespace
+
+int run_demo(const Words& words) {
+  const DemoSettings settings = parse_demo_arguments(words);
+  const auto start = Clock::now();
+  JsonWriter json;
+  json.begin_object();
+  report_bundled_meshes(settings.data, settings.as_json, json);
+  const ObjectModel held_model = write_demo_object_sets(settings);
+  const std::filesystem::path db = build_demo_database(settings, json);
+  const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
+  const StoreGraspSource source(store);
+  plan_held_out_model(settings, source, held_model, json);
+  run_demo_experiment(settings, source, json);
 
   const double total = seconds_since(start);
   json.field("seconds", total).end_object();
-  if (as_json) {
+  if (settings.as_json) {
     std::printf("%s\n", json.str().c_str());
   } else {
-    std::printf("\ndemo finished in %.1f s; files in %s\n", total, out.string().c_str());
+    std::printf("\ndemo finished in %.1f s; files in %s\n", total, settings.out.string().c_str());
   }
   return 0;
 }
