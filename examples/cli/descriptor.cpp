@@ -1,5 +1,5 @@
 // graspdb descriptor MESH [--resolution N] [--order N] [--json]: the 3D Zernike descriptor the
-// database matches models by (DESIGN.md section 5), with the voxel model it came from.
+// database matches models by (README.md, "The graspdb CLI"), with the voxel model it came from.
 
 #include <cmath>
 #include <cstdio>

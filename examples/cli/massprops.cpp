@@ -1,5 +1,5 @@
 // graspdb massprops MESH [--scale S] [--json]: the mass properties the database stores for a
-// model (DESIGN.md section 5).
+// model (README.md, "The graspdb CLI").
 
 #include <cstdio>
 #include <string>

@@ -10,7 +10,7 @@
 
 namespace graspdb::cli {
 
-/// The `massprops` JSON keys (DESIGN.md section 5), written into the open object. The
+/// The `massprops` JSON keys (README.md, "The graspdb CLI"), written into the open object. The
 /// principal axes are the rows of `principal_axes`, the eigenvectors of the inertia tensor
 /// about the centre of mass, matching `principal_moments` (unit density, m^5).
 inline void write_mass_properties(JsonWriter& json, const TriMesh& mesh,

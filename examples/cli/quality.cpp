@@ -1,5 +1,5 @@
 // graspdb quality CONTACTS.csv [--contact point|soft] [--edges N] [--center x,y,z] [--radius R]
-// [--json]: epsilon, volume and form closure of a set of contacts (DESIGN.md section 5).
+// [--json]: epsilon, volume and form closure of a set of contacts (README.md, "The graspdb CLI").
 // The CSV has the header px,py,pz,nx,ny,nz,mu and one contact per row: the point, the inward
 // normal (normalised here) and the friction coefficient, in the object frame.
 

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Table I for a store (`graspdb stats`, `graspdb demo`): models, scaled models,
 // hands, grasps per hand and in total, jobs done and pending, time spent; as a table and as
-// the JSON keys of DESIGN.md section 5.
+// JSON (the keys README.md lists for `graspdb stats`).
 
 #include <cstdio>
 #include <string>
