@@ -18,13 +18,15 @@ foreach(source IN LISTS GRASPDB_MICRO_BENCHMARKS)
 endforeach()
 
 # Whole-pipeline benchmarks (plain executables, run by hand, not by ctest): pipeline_<stem>.
-graspdb_add_executable(pipeline_eigengrasp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/eigengrasp.cpp)
-target_compile_definitions(pipeline_eigengrasp PRIVATE
-  GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
-  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
-graspdb_add_executable(pipeline_database_planner ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/database_planner.cpp)
-target_compile_definitions(pipeline_database_planner PRIVATE
-  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
-graspdb_add_executable(pipeline_database ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/database.cpp)
-target_compile_definitions(pipeline_database PRIVATE
-  GRASPDB_RESULTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/results")
+# Each writes its JSON into GRASPDB_BENCHMARK_RESULTS_DIR (the build folder's
+# benchmarks/results unless told otherwise; `--out FILE` overrides it per run). The checked-in
+# figures in benchmarks/results/ change only when a run is pointed there on purpose.
+set(GRASPDB_BENCHMARK_RESULTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/results CACHE PATH
+    "Where the pipeline benchmarks write their JSON results")
+file(MAKE_DIRECTORY ${GRASPDB_BENCHMARK_RESULTS_DIR})
+foreach(stem eigengrasp database_planner database)
+  graspdb_add_executable(pipeline_${stem} ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/${stem}.cpp)
+  target_compile_definitions(pipeline_${stem} PRIVATE
+    GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+    GRASPDB_RESULTS_DIR="${GRASPDB_BENCHMARK_RESULTS_DIR}")
+endforeach()
