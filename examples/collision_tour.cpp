@@ -2,13 +2,15 @@
 // within 0.1 mm, and an approach along a line until first contact.
 // Usage: example_collision_tour [MESH] (default: the bundled sphere of radius 0.5).
 
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
 
+#include <graspdb/collision/advance.hpp>
 #include <graspdb/collision/contacts.hpp>
+#include <graspdb/collision/distance.hpp>
 #include <graspdb/collision/intersect.hpp>
-#include <graspdb/collision/motion.hpp>
 #include <graspdb/geometry/object.hpp>
 
 int main(int argc, char** argv) try {
@@ -24,12 +26,19 @@ int main(int argc, char** argv) try {
   std::printf("link at %.3g m above the centre intersects: %s\n", 1.5 * object.max_radius(),
               hit ? "yes" : "no");
 
-  // Approach straight down, by up to twice the object's max radius, until first contact.
-  const graspdb::PlacedShape hand[] = {{link, graspdb::Pose::Identity()}};
-  const graspdb::Vec3 travel(0, 0, -2.0 * object.max_radius());
-  const graspdb::MotionResult m = graspdb::approach_until_contact(object.tree(), hand, pose, travel);
-  pose.translation() += m.t * travel;
-  std::printf("approach stopped at t = %.6f (contact: %s)\n", m.t, m.contact ? "yes" : "no");
+  // Approach straight down, by up to twice the object's max radius, until first contact (to
+  // 0.1 mm) by conservative advancement: the link is the one item, its points moving 1 m per
+  // metre s of travel, and its gap to the mesh is the exact distance.
+  const graspdb::Vec3 start = pose.translation(), down(0, 0, -1);
+  const auto place = [&](double s) { pose.translation() = start + s * down; };
+  const auto gap = [&](std::size_t, double cap) {
+    return graspdb::shape_distance_lower_bound(object.tree(), link, pose, cap, 1.0);
+  };
+  const double speed[] = {1.0};
+  graspdb::AdvanceScratch scratch;  // reused across calls: no allocation per query
+  const graspdb::AdvanceResult m =
+      graspdb::advance_to_contact(speed, 2.0 * object.max_radius(), 1e-4, place, gap, scratch);
+  std::printf("approach stopped after %.6f m (contact: %s)\n", m.s, m.contact() ? "yes" : "no");
 
   std::vector<graspdb::MeshContact> contacts;  // reused across calls: no allocation per query
   graspdb::find_contacts(object.tree(), link, pose, 1e-4, contacts);

@@ -17,11 +17,11 @@
 #include <random>
 #include <vector>
 
+#include "graspdb/collision/advance.hpp"
 #include "graspdb/collision/closest_point.hpp"
 #include "graspdb/collision/contacts.hpp"
 #include "graspdb/collision/distance.hpp"
 #include "graspdb/collision/intersect.hpp"
-#include "graspdb/collision/motion.hpp"
 #include "graspdb/collision/ray_cast.hpp"
 #include "graspdb/geometry/primitives.hpp"
 
@@ -232,15 +232,20 @@ void BM_RayCast(benchmark::State& state) {
 }
 BENCHMARK(BM_RayCast)->Apply(sizes);
 
+// Conservative advancement (collision/advance.hpp) of a box link 0.1 m straight down.
 void BM_Approach_Box(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  const std::vector<PlacedShape> set{{Box(link_half), Pose::Identity()}};
+  const Box link(link_half);
+  const double speed[] = {0.1};
+  AdvanceScratch scratch;
   std::size_t i = 0, contacts = 0;
   const std::size_t before = allocations.load();
   for (auto _ : state) {
-    const MotionResult r =
-        approach_until_contact(s.tree, set, s.approach_starts[i++ % pose_count], Vec3(0, 0, -0.1));
-    contacts += r.contact;
+    const Pose start = s.approach_starts[i++ % pose_count];
+    Pose pose = start;
+    const auto place = [&](double t) { pose.translation().z() = start.translation().z() - 0.1 * t; };
+    const auto gap = [&](std::size_t, double cap) { return shape_distance_lower_bound(s.tree, link, pose, cap, 1.0); };
+    contacts += advance_to_contact(speed, 1.0, 1e-4, place, gap, scratch).contact();
   }
   state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contact_rate"] = double(contacts) / double(state.iterations());
@@ -249,24 +254,29 @@ BENCHMARK(BM_Approach_Box)->Apply(sizes);
 
 // A finger link hinged 4 cm above the tube's top, swinging 1.5 rad from near horizontal
 // down to hanging straight, when its tip would be 1 cm into the tube: a rotation path.
+// Its points lie within |(x, y, 2 z)| of the half extents from the hinge: the speed bound.
 void BM_Approach_Rotation(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   Pose offset = Pose::Identity();
   offset.translation() = Vec3(0.0, 0.0, -link_half.z());
-  const std::vector<PlacedShape> set{{Box(link_half), offset}};
+  const Box link(link_half);
+  const double speed[] = {1.5 * Vec3(link_half.x(), link_half.y(), 2.0 * link_half.z()).norm()};
+  AdvanceScratch scratch;
   std::size_t i = 0, contacts = 0;
   const std::size_t before = allocations.load();
   for (auto _ : state) {
     const Pose& base = s.approach_starts[i++ % pose_count];
     const Vec3 hinge(base.translation().x(), base.translation().y(), 0.03 + 0.04);
     const Vec3 axis = base.linear().col(0).cross(Vec3::UnitZ()).normalized();
-    const auto swing = [&](double t) {
+    Pose pose = Pose::Identity();
+    const auto place = [&](double t) {
       Pose p = Pose::Identity();
       p.translation() = hinge;
       p.linear() = Eigen::AngleAxisd(1.5 * (t - 1.0), axis).toRotationMatrix();
-      return p;
+      pose = p * offset;
     };
-    contacts += approach_until_contact(s.tree, set, swing).contact;
+    const auto gap = [&](std::size_t, double cap) { return shape_distance_lower_bound(s.tree, link, pose, cap, 1.0); };
+    contacts += advance_to_contact(speed, 1.0, 1e-4, place, gap, scratch).contact();
   }
   state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["contact_rate"] = double(contacts) / double(state.iterations());

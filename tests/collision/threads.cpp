@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "brute_force.hpp"
-#include "graspdb/collision/motion.hpp"
+#include "graspdb/collision/advance.hpp"
 #include "graspdb/geometry/primitives.hpp"
 
 namespace graspdb {
@@ -21,6 +21,7 @@ std::vector<double> run_batch(const AabbTree& tree) {
   const Aabb region = tree.bounds().inflated(0.02);
   std::vector<double> out;
   std::vector<MeshContact> contacts;
+  AdvanceScratch advance;
   for (int i = 0; i < 400; ++i) {
     const AnyShape& shape = shapes[static_cast<std::size_t>(i) % shapes.size()];
     const Pose pose = reference::random_pose(rng, region);
@@ -33,12 +34,16 @@ std::vector<double> run_batch(const AabbTree& tree) {
       out.push_back(h->distance);
     }
     if (i % 20 == 0) {
-      const std::vector<PlacedShape> set{{shape, Pose::Identity()}};
       Pose start = pose;
       start.translation() = region.hi;
-      const MotionResult m =
-          approach_until_contact(tree, set, start, tree.bounds().center() - start.translation());
-      out.insert(out.end(), {m.t, double(m.contact)});
+      const Vec3 travel = tree.bounds().center() - start.translation();
+      Pose moved = start;
+      const double speed[] = {travel.norm()};
+      const AdvanceResult m = advance_to_contact(
+          speed, 1.0, 1e-4, [&](double t) { moved.translation() = start.translation() + t * travel; },
+          [&](std::size_t, double cap) { return shape_distance_lower_bound(tree, shape, moved, cap, 1.0); },
+          advance);
+      out.insert(out.end(), {m.s, double(m.contact())});
     }
   }
   return out;

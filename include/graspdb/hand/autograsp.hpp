@@ -12,7 +12,7 @@
 /// back to contact: hundreds of checks per closure. Here the closing is followed exactly as a
 /// motion: between events (a link touching, a DOF reaching its limit) every joint moves at a
 /// constant rate, so each link's points move at most sum_j |rate_j| reach(j, k) per unit
-/// time, and conservative advancement (detail/advance.hpp) finds the first contact directly.
+/// time, and conservative advancement (collision/advance.hpp) finds the first contact directly.
 /// `autograsp_stepped.hpp` keeps GraspIt!'s fixed-step closure as the reference the tests
 /// compare against.
 
@@ -23,7 +23,6 @@
 #include <span>
 
 #include "graspdb/hand/collision.hpp"
-#include "graspdb/hand/detail/advance.hpp"
 #include "graspdb/hand/grasp_contacts.hpp"
 #include "graspdb/hand/hand_state.hpp"
 #include "graspdb/hand/motion.hpp"
@@ -140,7 +139,7 @@ AutograspResult<H> autograsp(const Hand<H>& hand, const HandState<H>& state, con
       const double target = rate[d] > 0.0 ? hand.upper()[d] : hand.lower()[d];
       s_end = std::min(s_end, std::max(0.0, (target - q[d]) / rate[d]));
     }
-    const detail::AdvanceResult r = detail::advance_to_contact(
+    const detail::LinkAdvance r = detail::advance_links(
         hand, object, scratch, place, speed, s_end, options.tolerance, options.self_collision);
     for (int d = 0; d < dofs; ++d) {
       if (moving[static_cast<std::size_t>(d)]) q[d] += r.s * rate[d];

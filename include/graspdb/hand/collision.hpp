@@ -7,9 +7,12 @@
 /// containment test of shapes that could lie wholly inside it (the surface queries cannot see
 /// those). Self-collision covers the link pairs `Hand::collision_pairs()` lists.
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <variant>
 
+#include "graspdb/collision/distance.hpp"
 #include "graspdb/collision/inside.hpp"
 #include "graspdb/collision/intersect.hpp"
 #include "graspdb/collision/shape_pair.hpp"
@@ -66,6 +69,29 @@ bool link_hits_object(const Hand<H>& hand, int k, const Object& object,
     }
   }
   return false;
+}
+
+/// How much of the true gap the object gaps are guaranteed to be: a lower bound within this
+/// factor is far cheaper than the exact distance when a long link lies along a finely
+/// tessellated surface. A contact found at a bound of at most the tolerance t is then a true
+/// gap of at most t / factor (7e-5 m for the default 5e-5), inside the contact threshold.
+inline constexpr double gap_bound_factor = 0.7;
+
+/// A lower bound (m) on the gap between link k at its pose in `scratch.world_links` and the
+/// object: at least `gap_bound_factor` times the true gap, or `cap` when the gap is at least
+/// `cap`.
+template <HandModel H>
+double link_object_gap(const Hand<H>& hand, int k, const Object& object,
+                       const HandScratch<H>& scratch, double cap) noexcept {
+  double gap = cap;
+  const auto [first, last] = hand.link_shapes(k);
+  for (int s = first; s < last; ++s) {
+    const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
+    const Pose pose = scratch.world_links[static_cast<std::size_t>(k)] * placed.offset;
+    gap = std::min(gap, shape_distance_lower_bound(object.tree(), placed.shape, pose,
+                                                   cap / gap_bound_factor, gap_bound_factor));
+  }
+  return gap;
 }
 
 /// The gap (m) between links k and m at their poses in `scratch.world_links`, or `cap` when

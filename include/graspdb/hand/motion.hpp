@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The hand's motions around an object, the steps of both planners and of the database
-/// planner's static test (graspit.md section 6): approach along the approach direction until
+/// planner's static test (GraspIt!'s `Hand::approachToContact`, the database planner's
+/// back-off, `snapChainToContacts`): approach along the approach direction until
 /// contact, back off against it until free, open the fingers until free. Each is a free
 /// function over a const hand and object and a reusable scratch, safe from many threads.
 
@@ -9,10 +10,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
 
+#include "graspdb/collision/advance.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/hand/collision.hpp"
-#include "graspdb/hand/detail/advance.hpp"
 
 namespace graspdb {
 
@@ -65,6 +67,51 @@ inline void check_hand_motion(const HandMotionOptions& options, double distance,
   }
 }
 
+/// Where a motion of the hand's links stopped: the parameter reached, and the link that
+/// touched and what it touched (`object` or another link).
+struct LinkAdvance {
+  static constexpr int none = -2;
+  static constexpr int object = -1;
+  double s = 0.0;
+  /// The link that touched, or `none` when the motion reached its end free.
+  int link = none;
+  int other = object;
+  bool contact() const noexcept { return link != none; }
+};
+
+/// Advances the hand's links by `place(s)` (which must set `scratch.world_links` for
+/// parameter s) from 0 toward `s_end`, link k's points moving at most `speed[k]` per unit s
+/// (0: k does not move), until a moving link comes within `tolerance` of the object or, with
+/// `self`, a tested link pair with a moving link comes within `tolerance` of itself
+/// (collision/advance.hpp; the object gaps are `link_object_gap`'s lower bounds). Leaves
+/// `scratch.world_links` at the result.
+template <HandModel H, class Place>
+LinkAdvance advance_links(const Hand<H>& hand, const Object& object, HandScratch<H>& scratch,
+                          Place&& place, const std::array<double, Hand<H>::link_count>& speed,
+                          double s_end, double tolerance, bool self) {
+  constexpr std::size_t links = Hand<H>::link_count;
+  const auto pairs = hand.collision_pairs();
+  scratch.advance_speed.resize(links + pairs.size());
+  for (std::size_t k = 0; k < links; ++k) scratch.advance_speed[k] = speed[k];
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [a, b] = pairs[p];
+    scratch.advance_speed[links + p] =
+        self ? speed[static_cast<std::size_t>(a)] + speed[static_cast<std::size_t>(b)] : 0.0;
+  }
+  const auto gap = [&](std::size_t i, double cap) {
+    if (i < links) return link_object_gap(hand, static_cast<int>(i), object, scratch, cap);
+    const auto [a, b] = pairs[i - links];
+    return link_pair_gap(hand, a, b, scratch, cap);
+  };
+  const AdvanceResult r = advance_to_contact(std::span<const double>(scratch.advance_speed), s_end,
+                                             tolerance, place, gap, scratch.advance);
+  if (!r.contact()) return {r.s, LinkAdvance::none, LinkAdvance::object};
+  if (r.item < links) return {r.s, static_cast<int>(r.item), LinkAdvance::object};
+  const auto [a, b] = pairs[r.item - links];
+  const int mover = speed[static_cast<std::size_t>(b)] > 0.0 ? b : a;
+  return {r.s, mover, mover == a ? b : a};
+}
+
 template <HandModel H>
 HandState<H> translated(const HandState<H>& state, const Vec3& offset) noexcept {
   HandState<H> moved = state;
@@ -100,8 +147,8 @@ ApproachResult<H> approach_until_contact(const Hand<H>& hand, const HandState<H>
       scratch.world_links[k].translation() += s * direction;
     }
   };
-  const detail::AdvanceResult r = detail::advance_to_contact(hand, object, scratch, place, speed,
-                                                             distance, options.tolerance, false);
+  const detail::LinkAdvance r =
+      detail::advance_links(hand, object, scratch, place, speed, distance, options.tolerance, false);
   result.distance = r.s;
   result.contact = r.contact();
   result.link = r.contact() ? r.link : -1;

@@ -4,9 +4,10 @@
 /// motions, autograsp, contact search). Make one per thread and reuse it: after the first
 /// calls have grown its buffers, the algorithms allocate nothing.
 
-#include <array>
+#include <cstddef>
 #include <vector>
 
+#include "graspdb/collision/advance.hpp"
 #include "graspdb/collision/mesh_contact.hpp"
 #include "graspdb/contact/contact.hpp"
 #include "graspdb/hand/hand.hpp"
@@ -19,13 +20,10 @@ struct HandScratch {
   /// Link poses in the palm frame, then in the object frame, of the last posture evaluated.
   typename Hand<H>::LinkPoses palm_links;
   typename Hand<H>::LinkPoses world_links;
-  /// Per link: the last gap found and the parameter at which it was found (motion queries).
-  std::array<double, Hand<H>::link_count> gap{};
-  std::array<double, Hand<H>::link_count> gap_at{};
-  /// Per link pair tested for self-collision: the same.
-  std::vector<double> pair_gap, pair_gap_at;
-  /// Per link and pair: within the tolerance at the start of a motion that opens it.
-  std::vector<char> separating;
+  /// The motions' conservative advancement (collision/advance.hpp): its working memory, and
+  /// the speed bound of each link, then of each link pair tested for self-collision.
+  AdvanceScratch advance;
+  std::vector<double> advance_speed;
   /// Contact search results of one shape, and the contacts of one grasp.
   std::vector<MeshContact> mesh_contacts;
   std::vector<MeshContact> link_contacts;
