@@ -43,6 +43,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <graspdb/contact/point_with_friction.hpp>
+#include <graspdb/contact/soft_finger.hpp>
 #include <graspdb/core/types.hpp>
 #include <graspdb/geometry/convex_shapes.hpp>
 #include <graspdb/hand/concepts.hpp>
@@ -112,6 +114,10 @@ template <graspdb::Material M = graspdb::Rubber>
 struct ThreeFingerGripper {
   using material = M;
   using dimensions = GripperDimensions;
+  /// How contacts push, with GraspIt!'s 8 cone edges: point contacts with friction, and soft
+  /// fingers on the fingertips of a soft material.
+  using contact_model = graspdb::PointWithFriction<8>;
+  using soft_contact_model = graspdb::SoftFinger<8>;
 
   /// The name a registry or a database row would use.
   static constexpr std::string_view name = "three-finger-gripper";

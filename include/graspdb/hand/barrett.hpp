@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "graspdb/contact/point_with_friction.hpp"
 #include "graspdb/hand/concepts.hpp"
 #include "graspdb/hand/material.hpp"
 #include "graspdb/hand/spec.hpp"
@@ -61,6 +62,8 @@ inline constexpr std::string_view barrett_name<Rubber> = "barrett-rubber";
 template <Material M>
 struct Barrett {
   using material = M;
+  /// Every link pushes as a point contact with friction, GraspIt!'s 8-edge cone.
+  using contact_model = PointWithFriction<8>;
 
   static constexpr std::string_view name = detail::barrett_name<M>;
   static constexpr int dof = 4;

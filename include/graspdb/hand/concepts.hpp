@@ -13,6 +13,10 @@
 ///   as unit columns, `eigengrasp_origin()`: `Eigen::Matrix<double, dof, 1>`;
 /// - `approach_frame()`: the approach frame in the palm frame, its z axis the direction in
 ///   which the hand approaches an object;
+/// - `contact_model`: the `ContactModel` (contact/concepts.hpp) of the contacts on its links,
+///   edge count included (the shipped hands: GraspIt!'s `PointWithFriction<8>`), and, when
+///   some link's `LinkSpec::contact` is `LinkContact::soft`, `soft_contact_model` for those
+///   links' contacts (`SoftFinger<8>`); both are default-constructed to make wrenches;
 /// - optionally `fingertips()`: per chain, the fingertip point in its tip link's frame.
 ///
 /// `Hand<H>` (hand.hpp) checks the tables' consistency when it is built.
@@ -24,10 +28,15 @@
 
 #include <Eigen/Core>
 
+#include "graspdb/contact/concepts.hpp"
 #include "graspdb/core/types.hpp"
 #include "graspdb/hand/spec.hpp"
 
 namespace graspdb {
+
+/// Whether hand policy H names a model for its soft links' contacts.
+template <class H>
+concept HasSoftContactModel = requires { typename H::soft_contact_model; };
 
 template <class H>
 concept HandModel = requires {
@@ -44,6 +53,8 @@ concept HandModel = requires {
   { H::eigengrasp_basis() } -> std::convertible_to<Eigen::Matrix<double, H::dof, H::eigengrasp_dim>>;
   { H::eigengrasp_origin() } -> std::convertible_to<Eigen::Matrix<double, H::dof, 1>>;
   { H::approach_frame() } -> std::convertible_to<Pose>;
-};
+  typename H::contact_model;
+  requires ContactModel<typename H::contact_model>;
+} && (!HasSoftContactModel<H> || ContactModel<typename H::soft_contact_model>);
 
 }  // namespace graspdb

@@ -1,15 +1,13 @@
 #pragma once
 /// \file
-/// The quality of a hand's grasp: each contact's wrenches under its link's contact model
-/// (point contact with friction, or soft finger), with torques about the object's centre of
-/// mass divided by its maximum radius (GraspIt!'s convention), then epsilon, volume and form
-/// closure (quality/grasp_quality.hpp).
+/// The quality of a hand's grasp: each contact's wrenches under the contact model its hand
+/// names for its link (`contact_model`, or `soft_contact_model` for soft links), with torques
+/// about the object's centre of mass divided by its maximum radius (GraspIt!'s convention),
+/// then epsilon, volume and form closure (quality/grasp_quality.hpp).
 
 #include <span>
 #include <vector>
 
-#include "graspdb/contact/point_with_friction.hpp"
-#include "graspdb/contact/soft_finger.hpp"
 #include "graspdb/contact/wrenches.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/hand/hand.hpp"
@@ -23,21 +21,23 @@ inline WrenchFrame wrench_frame_of(const Object& object) noexcept {
   return {object.center(), object.max_radius()};
 }
 
-/// Replaces `out` by the wrenches of `contacts` (each contact's `link` indexes `hand`'s links
-/// and selects its model: 8 cone edges for point contacts, 20 for soft fingers).
+/// Replaces `out` by the wrenches of `contacts`, contact after contact. Each contact's `link`
+/// indexes `hand`'s links and selects the model: `H::soft_contact_model` for a soft link,
+/// else `H::contact_model` (for the shipped hands 8 wrenches per point contact, 20 per soft
+/// finger).
 template <HandModel H>
-void grasp_wrenches(const Hand<H>& hand, std::span<const Contact> contacts,
+void grasp_wrenches([[maybe_unused]] const Hand<H>& hand, std::span<const Contact> contacts,
                     const WrenchFrame& frame, std::vector<Wrench>& out) {
   out.clear();
   for (const Contact& c : contacts) {
-    const bool soft = c.link >= 0 && c.link < Hand<H>::link_count &&
-                      hand.link(c.link).contact == LinkContact::soft;
     const std::span<const Contact> one(&c, 1);
-    if (soft) {
-      append_wrenches(SoftFinger<8>{}, one, frame, out);
-    } else {
-      append_wrenches(PointWithFriction<8>{}, one, frame, out);
+    if constexpr (HasSoftContactModel<H>) {
+      if (c.link >= 0 && c.link < Hand<H>::link_count && hand.link(c.link).contact == LinkContact::soft) {
+        append_wrenches(typename H::soft_contact_model{}, one, frame, out);
+        continue;
+      }
     }
+    append_wrenches(typename H::contact_model{}, one, frame, out);
   }
 }
 

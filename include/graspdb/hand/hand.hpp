@@ -198,6 +198,9 @@ class Hand {
       const std::string where = "link " + std::to_string(k) + " '" + std::string(l.name) + "'";
       if (l.shapes.empty()) fail(where, "has no shapes");
       if (!(std::isfinite(l.mu) && l.mu >= 0.0)) fail(where, "mu must be finite and >= 0");
+      if (l.contact == LinkContact::soft && !HasSoftContactModel<H>) {
+        fail(where, "has soft contacts, but the hand names no soft_contact_model");
+      }
       if (k > 0) {
         if (l.joint < 0 || l.joint >= joint_count) fail(where, "joint index out of range");
         if (joint(l.joint).chain != l.chain) fail(where, "chain differs from its joint's");

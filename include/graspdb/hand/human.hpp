@@ -58,6 +58,8 @@
 #include <string_view>
 #include <vector>
 
+#include "graspdb/contact/point_with_friction.hpp"
+#include "graspdb/contact/soft_finger.hpp"
 #include "graspdb/hand/concepts.hpp"
 #include "graspdb/hand/material.hpp"
 #include "graspdb/hand/spec.hpp"
@@ -195,6 +197,10 @@ inline Eigen::Matrix<double, 20, 1> human_cgdb_origin() {
 /// The 20-DOF human hand with the Santello eigengrasps (see the file comment).
 struct Human {
   static constexpr std::string_view name = "human";
+  /// The plastic links push as point contacts with friction, the skin fingertips as soft
+  /// fingers (`LinkContact::soft`), both with GraspIt!'s 8 edges.
+  using contact_model = PointWithFriction<8>;
+  using soft_contact_model = SoftFinger<8>;
   static constexpr int dof = 20;
   static constexpr int eigengrasp_dim = 2;
   static constexpr int joint_count = 20;

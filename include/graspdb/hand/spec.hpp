@@ -62,8 +62,9 @@ struct ChainSpec {
   std::array<double, 9> rotation{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
 };
 
-/// How a link's contacts resist the object: a point contact with Coulomb friction, or a soft
-/// finger (the same plus torsional friction about the normal).
+/// Which of its hand's contact models a link's contacts follow: the hand's `contact_model`
+/// (for the shipped hands a point contact with Coulomb friction), or its
+/// `soft_contact_model` (a soft finger: the same plus torsional friction about the normal).
 enum class LinkContact { point, soft };
 
 /// One rigid body of the hand: the palm (`joint = -1`, `chain = -1`) or the link carried by
