@@ -19,8 +19,8 @@
 #include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
-#include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/motion.hpp"
 #if __has_include("graspdb/hand/human.hpp")
 #include "graspdb/hand/human.hpp"
@@ -155,21 +155,21 @@ void BM_AutograspStepped(benchmark::State& state) {
   state.counters["steps"] = double(steps) / double(state.iterations());
 }
 
-/// One grasp evaluation as the planners do it: approach, autograsp, epsilon (the fast path,
-/// no volume). The counter is evaluations per second on this core.
+/// One grasp evaluation as the planners do it (`develop_grasp`): approach, autograsp, epsilon
+/// (the fast path, no volume). The counter is evaluations per second on this core.
 template <HandModel H>
 void BM_GraspEvaluation(benchmark::State& state) {
   const Hand<H>& hand = hand_of<H>();
   const Object& object = torus(static_cast<int>(state.range(0)));
   HandScratch<H> scratch;
   const auto states = around(hand, 0.35, 4);
+  DevelopOptions options;
+  options.approach_distance = 0.4;
+  options.volume = VolumePolicy::skip;
   std::size_t i = 0, closures = 0;
   for (auto _ : state) {
-    const auto a = approach_until_contact(hand, states[i++ % states.size()], object, 0.4, scratch);
-    const auto g = autograsp(hand, a.state, object, scratch);
-    grasp_wrenches(hand, g.contacts, wrench_frame_of(object), scratch.wrenches);
-    const auto e = epsilon_quality(scratch.wrenches, scratch.quality);
-    closures += e.status == QualityStatus::ok;
+    const auto g = develop_grasp(hand, states[i++ % states.size()], object, scratch, options);
+    closures += g.quality.status == QualityStatus::ok;
   }
   state.counters["evaluations_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["form_closure"] = double(closures) / double(state.iterations());

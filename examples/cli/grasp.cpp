@@ -18,11 +18,9 @@
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
-#include "graspdb/hand/autograsp.hpp"
 #include "graspdb/hand/collision.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
-#include "graspdb/hand/grasp_quality.hpp"
-#include "graspdb/hand/motion.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/precompiled_hands.hpp"
 
@@ -48,40 +46,41 @@ int run_grasp(const Words& words) {
     const auto a = parse_eigen<H>(args);
     HandScratch<H> scratch;
     const auto start = HandState<H>::at(hand, pose, eigengrasp_to_dofs(hand, a));
-    const auto approached = approach_until_contact(hand, start, object, approach, scratch);
-    if (approached.started_in_collision) {
+    DevelopOptions options;
+    options.approach_distance = approach;
+    const DevelopedGrasp<H> grasp = develop_grasp(hand, start, object, scratch, options);
+    if (grasp.status == DevelopStatus::start_in_collision) {
       throw Error(path, "--pose", "the hand interpenetrates the object at the given pose");
     }
-    const auto closed = autograsp(hand, approached.state, object, scratch);
-    const std::vector<Contact> contacts(closed.contacts.begin(), closed.contacts.end());
-    const GraspQuality q = hand_grasp_quality(hand, object, contacts, scratch, VolumePolicy::always);
-    const bool clear = !in_collision(hand, closed.state, object, scratch);
+    const std::vector<Contact>& contacts = grasp.contacts;
+    const GraspQuality& q = grasp.quality;
+    const bool clear = !in_collision(hand, grasp.closed, object, scratch);
     if (args.json()) {
       JsonWriter json;
       json.begin_object();
       json.field("hand", hand.name()).field("mesh", object.name());
       json.key("pregrasp").begin_object();
-      write_pose(json, approached.state.pose);
-      write_pregrasp_posture(json, approached.state.dofs, a);
+      write_pose(json, grasp.approached.pose);
+      write_pregrasp_posture(json, grasp.approached.dofs, a);
       json.end_object();
       json.key("grasp").begin_object();
-      write_pose(json, closed.state.pose);
-      json.field("joints", closed.state.dofs);  // the DOF values' old name (dropped in 1.0)
-      json.field("dofs", closed.state.dofs).field("joint_values", closed.state.joints);
+      write_pose(json, grasp.closed.pose);
+      json.field("joints", grasp.closed.dofs);  // the DOF values' old name (dropped in 1.0)
+      json.field("dofs", grasp.closed.dofs).field("joint_values", grasp.closed.joints);
       json.end_object();
       write_contacts(json, hand, contacts);
       json.field("epsilon", q.epsilon).field("volume", q.volume);
       json.field("form_closure", q.form_closure).field("status", status_name(q.status));
-      json.field("approach_distance", approached.distance).field("approach_contact", approached.contact);
+      json.field("approach_distance", grasp.approach_distance).field("approach_contact", grasp.approach_contact);
       json.field("collision_free", clear);
       json.end_object();
       std::printf("%s\n", json.str().c_str());
       return 0;
     }
     std::printf("%s with %.*s: approached %.4f m (%s)\n", object.name().c_str(),
-                static_cast<int>(hand.name().size()), hand.name().data(), approached.distance,
-                approached.contact ? "contact" : "no contact");
-    print_vector("dofs", closed.state.dofs);
+                static_cast<int>(hand.name().size()), hand.name().data(), grasp.approach_distance,
+                grasp.approach_contact ? "contact" : "no contact");
+    print_vector("dofs", grasp.closed.dofs);
     std::printf("  %zu contacts\n", contacts.size());
     for (const Contact& c : contacts) {
       std::printf("    %-14.*s point %9.5f %9.5f %9.5f  normal %7.4f %7.4f %7.4f  mu %.2f\n",

@@ -1,9 +1,9 @@
 // A hand of your own: the three-finger gripper of three_finger_gripper.hpp grasps a box, a
 // lying cylinder and a ball from above. Hand<ThreeFingerGripper<>> turns the policy's
 // tables into the model every hand algorithm runs on; then, for each object: preshape from
-// eigengrasp amplitudes, approach until contact, autograsp, and the grasp's epsilon, volume
-// and form closure. Exits 0 only when every grasp reaches form closure with no link inside
-// its object.
+// eigengrasp amplitudes and develop the grasp (approach until contact, autograsp, the grasp's
+// epsilon, volume and form closure). Exits 0 only when every grasp reaches form closure with
+// no link inside its object.
 
 #include <cmath>
 #include <cstdio>
@@ -15,11 +15,9 @@
 #include <graspdb/geometry/object.hpp>
 #include <graspdb/geometry/primitives.hpp>
 #include <graspdb/geometry/transform.hpp>
-#include <graspdb/hand/autograsp.hpp>
 #include <graspdb/hand/collision.hpp>
+#include <graspdb/hand/develop_grasp.hpp>
 #include <graspdb/hand/eigengrasp.hpp>
-#include <graspdb/hand/grasp_quality.hpp>
-#include <graspdb/hand/motion.hpp>
 #include <graspdb/quality/status.hpp>
 
 #include "three_finger_gripper.hpp"
@@ -49,19 +47,22 @@ bool grasp_from_above(const graspdb::Hand<Gripper>& hand, const graspdb::Object&
     std::printf(": the start pose collides\n");
     return false;
   }
-  const auto approached = graspdb::approach_until_contact(hand, start, object, height, scratch);
-  if (!approached.contact) {
+  // Approach until contact, autograsp, rate the contacts: the volume only for form closure.
+  graspdb::DevelopOptions options;
+  options.approach_distance = height;
+  options.close_at = graspdb::CloseAt::contact_else_stop;
+  options.volume = graspdb::VolumePolicy::if_form_closure;
+  const graspdb::DevelopedGrasp<Gripper> grasp = graspdb::develop_grasp(hand, start, object, scratch, options);
+  if (grasp.status == graspdb::DevelopStatus::approach_missed) {
     std::printf(": the approach missed the object\n");
     return false;
   }
-  const auto grasp = graspdb::autograsp(hand, approached.state, object, scratch);
-  // The contacts live in the scratch, which the quality computation reuses: copy them.
-  const std::vector<graspdb::Contact> contacts(grasp.contacts.begin(), grasp.contacts.end());
-  const graspdb::GraspQuality q = graspdb::hand_grasp_quality(hand, object, contacts, scratch);
-  const bool penetrates = graspdb::in_collision(hand, grasp.state, object, scratch);
+  const std::vector<graspdb::Contact>& contacts = grasp.contacts;
+  const graspdb::GraspQuality& q = grasp.quality;
+  const bool penetrates = graspdb::in_collision(hand, grasp.closed, object, scratch);
 
   std::printf(": dofs");
-  for (int d = 0; d < Gripper::dof; ++d) std::printf(" %.1f", grasp.state.dofs[d] / deg);
+  for (int d = 0; d < Gripper::dof; ++d) std::printf(" %.1f", grasp.closed.dofs[d] / deg);
   std::printf(" deg; epsilon %.3f, volume %.3g, form closure %s, interpenetration %s\n",
               q.epsilon, q.volume, q.form_closure ? "yes" : "no", penetrates ? "yes" : "no");
   std::printf("  %zu contacts:", contacts.size());

@@ -55,6 +55,7 @@
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/concepts.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/grasp_contacts.hpp"
 #include "graspdb/hand/grasp_quality.hpp"

@@ -88,7 +88,7 @@ TEST_F(BarrettOnABall, ReevaluatingAStoredPregraspReproducesItsGrasp) {
     for (int d = 0; d < outcome.closed.dofs.size(); ++d) {
       EXPECT_EQ(outcome.closed.dofs[d], g.grasp_dofs[static_cast<std::size_t>(d)]);
     }
-    EXPECT_EQ(scratch.contacts.size(), g.contacts.size());
+    EXPECT_EQ(outcome.contacts.size(), g.contacts.size());
     EXPECT_NEAR(outcome.quality.epsilon, g.epsilon, 1e-12);
     EXPECT_NEAR(outcome.quality.volume, g.volume, 1e-9 * g.volume);
   }

@@ -31,12 +31,14 @@
 #include <span>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/hand/autograsp.hpp"
 #include "graspdb/hand/collision.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/hand_state.hpp"
 #include "graspdb/hand/motion.hpp"
@@ -213,11 +215,15 @@ std::optional<TransferredGrasp> transfer_grasp(const Hand<H>& hand, const Object
     backed += whole.distance;
   }
   const double margin = options.approach_margin > 0.0 ? options.approach_margin : object.max_radius();
-  const auto approached = approach_until_contact(hand, opened.state, object, backed + margin, scratch, options.motion);
-  if (approached.started_in_collision || !approached.contact) return std::nullopt;
-  const auto closed = autograsp(hand, approached.state, object, scratch, options.autograsp);
-  const GraspQuality q = hand_grasp_quality(hand, object, closed.contacts, scratch, VolumePolicy::skip);
-  if (!q.form_closure || !(q.epsilon > options.tau)) return std::nullopt;
+  DevelopOptions develop;
+  develop.approach_distance = backed + margin;
+  develop.close_at = CloseAt::contact_else_stop;
+  develop.motion = options.motion;
+  develop.autograsp = options.autograsp;
+  develop.volume = VolumePolicy::skip;
+  DevelopedGrasp<H> developed = develop_grasp(hand, opened.state, object, scratch, develop);
+  const GraspQuality& q = developed.quality;
+  if (developed.status != DevelopStatus::ok || !q.form_closure || !(q.epsilon > options.tau)) return std::nullopt;
 
   TransferredGrasp out;
   Grasp& g = out.grasp;
@@ -225,10 +231,11 @@ std::optional<TransferredGrasp> transfer_grasp(const Hand<H>& hand, const Object
   g.pregrasp_pose = opened.state.pose;
   g.pregrasp_dofs.assign(opened.state.dofs.data(), opened.state.dofs.data() + Hand<H>::dof);
   g.pregrasp_eigen = task.eigen;
-  g.grasp_pose = closed.state.pose;
-  g.grasp_dofs.assign(closed.state.dofs.data(), closed.state.dofs.data() + Hand<H>::dof);
-  g.grasp_joints.assign(closed.state.joints.data(), closed.state.joints.data() + Hand<H>::joint_count);
-  g.contacts.assign(closed.contacts.begin(), closed.contacts.end());
+  const HandState<H>& closed = developed.closed;
+  g.grasp_pose = closed.pose;
+  g.grasp_dofs.assign(closed.dofs.data(), closed.dofs.data() + Hand<H>::dof);
+  g.grasp_joints.assign(closed.joints.data(), closed.joints.data() + Hand<H>::joint_count);
+  g.contacts = std::move(developed.contacts);
   g.epsilon = q.epsilon;
   g.volume = q.volume;
   g.energy = 0.0;

@@ -211,7 +211,7 @@ EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& objec
           const auto outcome = child_energy.develop(hand, object, space.state(out.best), local, true);
           if (outcome.quality.form_closure && outcome.quality.epsilon > 0.0) {
             out.found = true;
-            out.grasp = detail::grasp_record(hand, space, out.best, outcome, local.contacts, out.energy);
+            out.grasp = detail::grasp_record(hand, space, out.best, outcome, out.energy);
           }
         }
       }

@@ -16,8 +16,9 @@
 ///   contact energy, so the search is pulled toward the object until it finds closure.
 /// - `AutograspEnergy` (the children's): approach up to 3 cm (back to the start unless the
 ///   palm touched), autograsp, and -(30 volume + 100 epsilon) (GraspIt!'s STRICT_AUTO_GRASP;
-///   1e8 for no quality), or with `ChildQuality::epsilon`, -100 epsilon from the fast exact
-///   epsilon alone (no hull).
+///   1e8 for no quality, and for a start that interpenetrates the object, which is never
+///   closed), or with `ChildQuality::epsilon`, -100 epsilon from the fast exact epsilon alone
+///   (no hull).
 
 #include <cmath>
 #include <numbers>
@@ -27,13 +28,11 @@
 #include "graspdb/collision/closest_point.hpp"
 #include "graspdb/contact/contact.hpp"
 #include "graspdb/geometry/object.hpp"
-#include "graspdb/hand/autograsp.hpp"
 #include "graspdb/hand/collision.hpp"
-#include "graspdb/hand/grasp_quality.hpp"
-#include "graspdb/hand/motion.hpp"
+#include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/virtual_contacts.hpp"
-#include "graspdb/quality/epsilon.hpp"
 #include "graspdb/quality/force_epsilon.hpp"
+#include "graspdb/quality/grasp_quality.hpp"
 
 namespace graspdb {
 
@@ -156,15 +155,6 @@ enum class ChildQuality {
   epsilon,
 };
 
-/// A pre-grasp developed into a grasp: the approached state, the closed state, its contacts
-/// (in the scratch) and quality.
-template <HandModel H>
-struct GraspOutcome {
-  HandState<H> approached;
-  HandState<H> closed;
-  GraspQuality quality;
-};
-
 /// The children's energy and the planner's grasp evaluation.
 template <HandModel H>
 class AutograspEnergy {
@@ -173,25 +163,16 @@ class AutograspEnergy {
                            double approach_distance = 0.03)
       : quality_(quality), approach_(approach_distance) {}
 
-  /// Approach, close and rate `state` (contacts left in `scratch.contacts`). `full` asks for
-  /// both qualities whatever the energy's choice (for stored grasps).
-  GraspOutcome<H> develop(const Hand<H>& hand, const Object& object, const HandState<H>& state,
-                          HandScratch<H>& scratch, bool full = false) const {
-    GraspOutcome<H> out;
-    const auto a = approach_until_contact(hand, state, object, approach_, scratch);
-    out.approached = a.contact && a.link == 0 ? a.state : state;
-    const auto closed = autograsp(hand, out.approached, object, scratch);
-    out.closed = closed.state;
-    if (full || quality_ == ChildQuality::graspit) {
-      out.quality = hand_grasp_quality(hand, object, scratch.contacts, scratch, VolumePolicy::always);
-    } else {
-      grasp_wrenches(hand, scratch.contacts, wrench_frame_of(object), scratch.wrenches);
-      const EpsilonResult e = epsilon_quality(scratch.wrenches, scratch.quality);
-      out.quality.epsilon = e.epsilon;
-      out.quality.form_closure = e.status == QualityStatus::ok;
-      out.quality.status = e.status;
-    }
-    return out;
+  /// Approaches, closes and rates `state`: `develop_grasp` with an approach of
+  /// `approach_distance`, closing there only when the palm touched. `full` asks for both
+  /// qualities whatever the energy's choice (for stored grasps).
+  DevelopedGrasp<H> develop(const Hand<H>& hand, const Object& object, const HandState<H>& state,
+                            HandScratch<H>& scratch, bool full = false) const {
+    DevelopOptions options;
+    options.approach_distance = approach_;
+    options.close_at = CloseAt::palm_contact_else_start;
+    options.volume = full || quality_ == ChildQuality::graspit ? VolumePolicy::always : VolumePolicy::skip;
+    return develop_grasp(hand, state, object, scratch, options);
   }
 
   /// The energy of an outcome.

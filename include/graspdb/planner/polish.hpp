@@ -47,8 +47,8 @@ namespace detail {
 /// The stored record of a developed pre-grasp.
 template <HandModel H>
 Grasp grasp_record(const Hand<H>& hand, const SearchSpace<H>& space,
-                   const typename SearchSpace<H>::Vector& v, const GraspOutcome<H>& outcome,
-                   std::span<const Contact> contacts, double energy) {
+                   const typename SearchSpace<H>::Vector& v, const DevelopedGrasp<H>& outcome,
+                   double energy) {
   Grasp g;
   g.hand = std::string(hand.name());
   const HandState<H> pre = space.state(v);
@@ -60,7 +60,7 @@ Grasp grasp_record(const Hand<H>& hand, const SearchSpace<H>& space,
   g.grasp_dofs.assign(outcome.closed.dofs.data(), outcome.closed.dofs.data() + outcome.closed.dofs.size());
   g.grasp_joints.assign(outcome.closed.joints.data(),
                         outcome.closed.joints.data() + outcome.closed.joints.size());
-  g.contacts.assign(contacts.begin(), contacts.end());
+  g.contacts = outcome.contacts;
   g.epsilon = outcome.quality.epsilon;
   g.volume = outcome.quality.volume;
   g.energy = energy;
@@ -141,8 +141,7 @@ PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const Searc
   if (!found) return result;
   const auto outcome = evaluate.develop(hand, object, space.state(best_v), scratch, true);
   if (outcome.quality.form_closure && outcome.quality.epsilon > grasp.epsilon) {
-    result.grasp = detail::grasp_record(hand, space, best_v, outcome, scratch.contacts,
-                                        evaluate.energy(outcome.quality));
+    result.grasp = detail::grasp_record(hand, space, best_v, outcome, evaluate.energy(outcome.quality));
     result.improved = true;
   }
   return result;
