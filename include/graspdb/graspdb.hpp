@@ -3,6 +3,7 @@
 /// Umbrella header: every public header of the toolkit, in module order.
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/parallel.hpp"
 #include "graspdb/core/random.hpp"
 #include "graspdb/core/types.hpp"
 #include "graspdb/geometry/aabb.hpp"
