@@ -1,7 +1,8 @@
 // The Barrett hand's link boxes, checked with the toolkit's GJK on the shapes' support
-// functions (link_gap.hpp): open postures free of self-collision at every spread, chains
-// contiguous from the palm to the fingertip, and the fingers closing onto the palm's working
-// surface (z = 0, approach direction +z).
+// functions (link_gap.hpp): open postures free of self-collision at every spread, and the
+// fingers closing onto the palm's working surface (z = 0, approach direction +z). What every
+// hand must satisfy (chains contiguous in any posture, ...) is the hand battery's, run in
+// barrett_autograsp.cpp.
 
 #include <gtest/gtest.h>
 
@@ -9,17 +10,18 @@
 #include <numbers>
 #include <variant>
 
-#include "graspdb/core/random.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/hand.hpp"
 #include "link_gap.hpp"
+
+#include "support/angles.hpp"
 
 namespace graspdb {
 namespace {
 
 using BarrettHand = Hand<Barrett<Rubber>>;
 using Dofs = BarrettHand::Dofs;
-constexpr double deg = std::numbers::pi / 180.0;
+using test::deg;
 constexpr std::array<int, 3> distal_links{3, 6, 8};
 
 TEST(BarrettGeometry, OpenPosturesAreFreeOfSelfCollision) {
@@ -35,25 +37,6 @@ TEST(BarrettGeometry, OpenPosturesAreFreeOfSelfCollision) {
       EXPECT_GT(test::link_gap(hand, poses, k, m), 0.0)
           << "spread " << q[0] << " fingers " << q[1] << ": " << hand.link(k).name << " and "
           << hand.link(m).name;
-    }
-  }
-}
-
-TEST(BarrettGeometry, ChainsAreContiguousInAnyPosture) {
-  const BarrettHand hand;
-  Rng rng(7);
-  std::vector<Dofs> postures{Dofs::Zero(), hand.eigengrasp_origin(), hand.upper()};
-  for (int i = 0; i < 40; ++i) {
-    Dofs q;
-    for (int d = 0; d < BarrettHand::dof; ++d) q[d] = rng.uniform(hand.lower()[d], hand.upper()[d]);
-    postures.push_back(q);
-  }
-  for (const Dofs& q : postures) {
-    const auto poses = test::link_poses(hand, q);
-    for (int k = 1; k < BarrettHand::link_count; ++k) {
-      const int before = test::predecessor(hand, k);
-      EXPECT_LE(test::link_gap(hand, poses, before, k), 1e-4)
-          << hand.link(before).name << " and " << hand.link(k).name;
     }
   }
 }

@@ -9,11 +9,13 @@
 #include "graspdb/hand/hand.hpp"
 #include "graspdb/hand/hand_state.hpp"
 
+#include "support/angles.hpp"
+
 namespace graspdb {
 namespace {
 
 using BarrettHand = Hand<Barrett<Rubber>>;
-constexpr double deg = std::numbers::pi / 180.0;
+using test::deg;
 
 // Positions of the F2 link frames derived by hand from the DH table of GraspIt!'s
 // models/robots/Barrett/Barrett.xml:
@@ -114,16 +116,10 @@ TEST(BarrettEigengrasps, OriginAndBasisAreGraspItS) {
   for (int d = 1; d < 4; ++d) EXPECT_NEAR(q[d], 0.89, 1e-12);
 }
 
-TEST(BarrettEigengrasps, RoundTripInsideTheLimits) {
+TEST(BarrettEigengrasps, AHugeClosingAmplitudeClosesEveryFingerFully) {
   const BarrettHand hand;
-  for (const auto& a : {BarrettHand::Amplitudes(0.0, 0.0), BarrettHand::Amplitudes(-1.0, 1.2),
-                        BarrettHand::Amplitudes(1.5, -1.3)}) {
-    const auto q = eigengrasp_to_dofs(hand, a);
-    EXPECT_LT((dofs_to_eigengrasp(hand, q) - a).norm(), 1e-12);
-  }
-  // Beyond the limits the DOFs clamp: a huge closing amplitude closes every finger fully.
   const auto q = eigengrasp_to_dofs(hand, BarrettHand::Amplitudes(0.0, 40.0));
-  EXPECT_EQ(q[1], hand.upper()[1]);
+  for (int d = 1; d < 4; ++d) EXPECT_EQ(q[d], hand.upper()[d]);
 }
 
 TEST(BarrettEigengrasps, ProjectionIsLeastSquares) {

@@ -14,12 +14,14 @@
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/hand.hpp"
 
+#include "support/angles.hpp"
+
 namespace graspdb {
 namespace {
 
 using HumanHand = Hand<Human>;
 using Dofs = HumanHand::Dofs;
-constexpr double deg = std::numbers::pi / 180.0;
+using test::deg;
 constexpr double mm = 1e-3;
 
 // The XML's finger tables (mm): base translation, flexion a1..a3, and the distal body's
@@ -223,33 +225,10 @@ TEST(HumanEigengrasps, SantelloBasisIsNormalisedOnLoad) {
   EXPECT_EQ(hand.eigengrasp_origin()[17], -0.7897);
 }
 
-TEST(HumanEigengrasps, RoundTripInsideTheLimits) {
+TEST(HumanEigengrasps, ALargeAmplitudeDrivesDofsOntoTheirLimits) {
   const HumanHand hand;
-  for (const auto& a : {HumanHand::Amplitudes(0.0, 0.0), HumanHand::Amplitudes(0.1, -0.1),
-                        HumanHand::Amplitudes(-0.15, 0.2), HumanHand::Amplitudes(0.2, 0.1)}) {
-    const Dofs q = eigengrasp_to_dofs(hand, a);
-    ASSERT_EQ(hand.clamp(q), q);
-    ASSERT_LT((q - hand.eigengrasp_origin() - hand.eigengrasp_basis() * a).norm(), 1e-15);
-    EXPECT_LT((dofs_to_eigengrasp(hand, q) - a).norm(), 1e-12);
-  }
-  // A large amplitude drives some DOFs onto their limits.
   const Dofs q = eigengrasp_to_dofs(hand, HumanHand::Amplitudes(4.0, 0.0));
   EXPECT_EQ(q[0], hand.lower()[0]);
-}
-
-TEST(HumanEigengrasps, ProjectionIsLeastSquares) {
-  const HumanHand hand;
-  Dofs q = hand.eigengrasp_origin();
-  for (int d = 0; d < HumanHand::dof; ++d) q[d] += 0.05 * std::sin(1.7 * d + 0.3);
-  const auto a = dofs_to_eigengrasp(hand, q);
-  const auto& e = hand.eigengrasp_basis();
-  const Dofs residual = q - hand.eigengrasp_origin() - e * a;
-  EXPECT_GT(residual.norm(), 0.05);  // off the subspace
-  EXPECT_LT((e.transpose() * residual).norm(), 1e-14);
-  // Any other amplitudes leave a larger residual.
-  for (const auto& step : {HumanHand::Amplitudes(1e-3, 0.0), HumanHand::Amplitudes(0.0, -1e-3)}) {
-    EXPECT_GT((q - hand.eigengrasp_origin() - e * (a + step)).norm(), residual.norm());
-  }
 }
 
 TEST(HumanEigengrasps, CgdbSetIsTheFileSUnitVectors) {
@@ -261,10 +240,6 @@ TEST(HumanEigengrasps, CgdbSetIsTheFileSUnitVectors) {
   }
   EXPECT_EQ(hand.eigengrasp_origin(), human_cgdb_origin());
   EXPECT_EQ(hand.eigengrasp_origin()[12], -0.29755);
-  const HumanHand::Amplitudes a(0.2, -0.3);
-  const auto q = eigengrasp_to_dofs(hand, a);
-  ASSERT_EQ(hand.clamp(q), q);
-  EXPECT_LT((dofs_to_eigengrasp(hand, q) - a).norm(), 1e-12);
   // The same hand otherwise.
   EXPECT_EQ(hand.lower(), HumanHand().lower());
   EXPECT_EQ(hand.shapes().size(), HumanHand().shapes().size());
