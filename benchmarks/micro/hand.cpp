@@ -16,12 +16,12 @@
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/hand/autograsp.hpp"
-#include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/motion.hpp"
+#include "graspdb/testing/autograsp_stepped.hpp"
 #if __has_include("graspdb/hand/human.hpp")
 #include "graspdb/hand/human.hpp"
 #include "graspdb/precompiled_hands.hpp"

@@ -176,9 +176,10 @@ struct ThreeFingerGripper {
       return graspdb::PlacedShape{graspdb::Capsule(dimensions::mm * 12.0, dimensions::mm * 2.0),
                                   offset};
     };
-    // Proximal: 18 x 20 mm section, from 2 mm behind its hinge to 2 mm past the next one.
+    // Proximal: 18 x 20 mm section, from 6 mm behind its hinge (so that it reaches into the
+    // turret, or the palm, at every angle) to 2 mm past the next hinge.
     const auto proximal = [] {
-      return detail::gripper_box(Vec3(27.0, 9.0, 10.0), Vec3(-25.0, 0.0, 0.0));
+      return detail::gripper_box(Vec3(29.0, 9.0, 10.0), Vec3(-27.0, 0.0, 0.0));
     };
     // Distal: a pad 40 x 16 x 20 mm with 2 mm rounded edges, ending at the fingertip.
     const auto distal = [] {

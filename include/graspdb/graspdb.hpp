@@ -52,7 +52,6 @@
 #include "graspdb/quality/wrench_space.hpp"
 // hand
 #include "graspdb/hand/autograsp.hpp"
-#include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/concepts.hpp"

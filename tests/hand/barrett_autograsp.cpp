@@ -9,13 +9,14 @@
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/autograsp.hpp"
-#include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/motion.hpp"
 #include "graspdb/precompiled_hands.hpp"
+#include "graspdb/testing/autograsp_stepped.hpp"
+#include "graspdb/testing/hand_battery.hpp"
 #include "support.hpp"
 
 namespace graspdb {
@@ -23,6 +24,8 @@ namespace {
 
 using Rubber3 = Barrett<Rubber>;
 using Metal3 = Barrett<Metal>;
+
+GRASPDB_HAND_BATTERY(Barrett, Barrett<Metal>, Barrett<Rubber>);
 
 /// The Barrett hand with its finger clutches locked: the finger DOFs are rigid, so a blocked
 /// proximal link stops its distal link too.

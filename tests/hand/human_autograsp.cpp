@@ -5,17 +5,19 @@
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/hand/autograsp.hpp"
-#include "graspdb/hand/autograsp_stepped.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/motion.hpp"
 #include "graspdb/precompiled_hands.hpp"
+#include "graspdb/testing/hand_battery.hpp"
 #include "support.hpp"
 
 namespace graspdb {
 namespace {
+
+GRASPDB_HAND_BATTERY(Human, Human, HumanCgdb);
 
 /// The palm facing a vertical cylinder from +x, the fingers across its axis (the palm's z
 /// axis, index to pinky, along the cylinder), wide open.
@@ -54,23 +56,6 @@ TEST(HumanAutograsp, PowerGraspOfACylinderReachesFormClosure) {
   EXPECT_EQ(scratch.wrenches.size(), expected);
   // The abductions and the thumb base keep their pre-grasp values.
   for (const int d : {0, 4, 8, 12, 16, 17}) EXPECT_EQ(grasp.state.dofs[d], approached.state.dofs[d]);
-}
-
-TEST(HumanAutograsp, MatchesGraspItsFixedStepClosure) {
-  const Hand<Human> hand;
-  HandScratch<Human> scratch;
-  const Object cylinder(make_cylinder(0.035, 0.2, 64), "cylinder");
-  for (const auto& eigen : {Eigen::Vector2d(-3.0, -2.0), Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(0.0, 0.0)}) {
-    const auto approached = approach_until_contact(hand, facing_cylinder(hand, eigen), cylinder, 0.3, scratch);
-    const auto fast = autograsp(hand, approached.state, cylinder, scratch);
-    const auto fast_state = fast.state;
-    const auto stepped = autograsp_stepped(hand, approached.state, cylinder, scratch);
-    // Within two of GraspIt!'s 0.01 rad steps: the stepped closure notices a contact only at
-    // the end of a step, so where two phalanges touch within one step of each other the
-    // order of their stops, and the posture of the finger, can differ by up to a step.
-    EXPECT_LT((fast_state.dofs - stepped.state.dofs).cwiseAbs().maxCoeff(), 0.02);
-    EXPECT_FALSE(in_collision(hand, fast_state, cylinder, scratch));
-  }
 }
 
 TEST(HumanMotion, BackOffAlongTheHumanApproachDirection) {

@@ -1,7 +1,8 @@
 // The human hand's link geometry, checked with the toolkit's GJK on the shapes' support
-// functions (link_gap.hpp): the open postures are free of self-collision, every chain is
-// contiguous from the palm to the fingertip in any posture, and the palm's palmar face is
-// the approach plane the fingers close onto.
+// functions (link_gap.hpp): both eigengrasp origins are free of self-collision, the straight
+// fingers clear each other, and the palm's palmar face is the approach plane the fingers
+// close onto. What every hand must satisfy (open postures free of self-collision, chains
+// contiguous in any posture, ...) is the hand battery's, run in human_autograsp.cpp.
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,6 @@
 #include <limits>
 #include <variant>
 
-#include "graspdb/core/random.hpp"
 #include "graspdb/hand/hand.hpp"
 #include "graspdb/hand/human.hpp"
 #include "link_gap.hpp"
@@ -31,9 +31,8 @@ void expect_no_self_collision(const Hand<H>& hand, const typename Hand<H>::Dofs&
   }
 }
 
-TEST(HumanGeometry, OpenPosturesAreFreeOfSelfCollision) {
+TEST(HumanGeometry, EigengraspOriginsAreFreeOfSelfCollision) {
   const HumanHand hand;
-  expect_no_self_collision(hand, Dofs::Zero(), "all DOFs zero");
   expect_no_self_collision(hand, hand.eigengrasp_origin(), "Santello origin");
   const Hand<HumanCgdb> cgdb;
   expect_no_self_collision(cgdb, cgdb.eigengrasp_origin(), "CGDB origin");
@@ -46,27 +45,6 @@ TEST(HumanGeometry, StraightFingersClearTheirNeighboursByHalfAMillimetre) {
   EXPECT_GT(test::link_gap(hand, poses, 1, 4), 5e-4);
   EXPECT_GT(test::link_gap(hand, poses, 7, 10), 5e-4);
   EXPECT_LT(test::link_gap(hand, poses, 1, 4), 1e-3);
-}
-
-TEST(HumanGeometry, ChainsAreContiguousInAnyPosture) {
-  const HumanHand hand;
-  Rng rng(20240531);
-  std::vector<Dofs> postures{Dofs::Zero(), hand.eigengrasp_origin(), hand.lower(), hand.upper()};
-  for (int i = 0; i < 40; ++i) {
-    Dofs q;
-    for (int d = 0; d < HumanHand::dof; ++d) q[d] = rng.uniform(hand.lower()[d], hand.upper()[d]);
-    postures.push_back(q);
-  }
-  for (const Dofs& q : postures) {
-    const auto poses = test::link_poses(hand, q);
-    for (int k = 1; k < HumanHand::link_count; ++k) {
-      const int before = test::predecessor(hand, k);
-      // Each phalanx contains the centre of the joint it shares with its predecessor, so they
-      // overlap there: the proximal phalanges reach into the palm.
-      EXPECT_LE(test::link_gap(hand, poses, before, k), 1e-4)
-          << hand.link(before).name << " and " << hand.link(k).name;
-    }
-  }
 }
 
 // The palm's vertices extreme along `d` (within 1e-12 m).

@@ -54,16 +54,6 @@ double link_gap(const Hand<H>& hand, const typename Hand<H>::LinkPoses& poses, i
   return gap;
 }
 
-/// The link before link k in its chain, or the palm (0) for a chain's first link.
-template <HandModel H>
-int predecessor(const Hand<H>& hand, int k) {
-  int before = 0;
-  for (int m = 1; m < k; ++m) {
-    if (hand.link(m).chain == hand.link(k).chain) before = m;
-  }
-  return before;
-}
-
 /// Link poses in the palm frame at DOFs `q`.
 template <HandModel H>
 typename Hand<H>::LinkPoses link_poses(const Hand<H>& hand, const typename Hand<H>::Dofs& q) {

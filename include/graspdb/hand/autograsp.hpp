@@ -13,8 +13,9 @@
 /// motion: between events (a link touching, a DOF reaching its limit) every joint moves at a
 /// constant rate, so each link's points move at most sum_j |rate_j| reach(j, k) per unit
 /// time, and conservative advancement (collision/advance.hpp) finds the first contact directly.
-/// `autograsp_stepped.hpp` keeps GraspIt!'s fixed-step closure as the reference the tests
-/// compare against.
+/// `graspdb/testing/autograsp_stepped.hpp` keeps GraspIt!'s fixed-step closure as the
+/// reference the tests (and the hand battery, `graspdb/testing/hand_battery.hpp`) compare
+/// against.
 
 #include <array>
 #include <cmath>

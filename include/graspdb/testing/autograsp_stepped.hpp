@@ -3,9 +3,11 @@
 /// GraspIt!'s autograsp as GraspIt! runs it: the DOFs step by velocity x 0.01 rad at most 500
 /// times; a step whose moved links collide is bisected back until the links are within the
 /// tolerance of contact; after every step each moving link within the contact threshold
-/// stops the joints from its chain base up to it. It costs a collision check per step and a
-/// dozen per contact, so `autograsp` (autograsp.hpp) is the one to use; this one is the
-/// reference it is tested against, with the same stopping rules and result type.
+/// stops the joints from its chain base up to it (`Hand::autoGrasp` in GraspIt!'s
+/// `src/robot.cpp`). It costs a collision check per step and a dozen per contact, so
+/// `autograsp` (graspdb/hand/autograsp.hpp) is the one to use; this one is the reference it is
+/// tested against (the hand battery, hand_battery.hpp, compares the two on every hand), with
+/// the same stopping rules and result type.
 
 #include <array>
 #include <cmath>
