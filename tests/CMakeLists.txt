@@ -1,49 +1,59 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file, so heavy template instantiations compile in parallel and a
-# module's tests are built only from its own folder. Every folder mirrors include/graspdb/.
-file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-     ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(REMOVE_ITEM GRASPDB_TEST_MODULES downstream fuzz data cli support CMakeLists.txt)
+# One GoogleTest executable per module, `test_<module>`, from the files of its folder
+# (tests/<module>/ mirrors include/graspdb/<module>/). Its sources compile as unity batches of
+# a few files: the toolkit is header-only, so every translation unit parses and instantiates
+# much the same code, and a batch pays for that once. A file's helpers live in an anonymous
+# namespace and must not share a name with another file's of the same module.
+# GRASPDB_TEST_FILTER, a regular expression on `<module>/<file stem>`, builds only the files it
+# matches (CI's ThreadSanitizer stage builds only the thread-count tests).
+set(GRASPDB_TEST_FILTER "" CACHE STRING "Build only the test files whose <module>/<stem> matches")
+set(GRASPDB_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit (1: none)")
+include(support/suite_tests.cmake)
+file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/include/graspdb
+     ${PROJECT_SOURCE_DIR}/include/graspdb/*)
 foreach(module IN LISTS GRASPDB_TEST_MODULES)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     continue()
   endif()
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
-  foreach(source IN LISTS sources)
+  file(GLOB candidates CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  set(sources)
+  foreach(source IN LISTS candidates)
     get_filename_component(stem ${source} NAME_WE)
-    set(target test_${module}_${stem})
-    graspdb_add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${target} PRIVATE
-      GRASPDB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
-    # ctest runs each discovered case in a process of its own, which would repeat a suite's
-    # shared fixture (a planner run, a database build) once per case: a file with such a
-    # fixture is one ctest entry, `<module>.<stem>`, running all its cases in one process.
-    file(READ ${source} text)
-    if(text MATCHES "SetUpTestSuite")
-      add_test(NAME ${module}.${stem} COMMAND ${target})
-      set_tests_properties(${module}.${stem} PROPERTIES LABELS ${module})
-    else()
-      gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
-                           PROPERTIES LABELS ${module})
+    if(GRASPDB_TEST_FILTER STREQUAL "" OR "${module}/${stem}" MATCHES "${GRASPDB_TEST_FILTER}")
+      list(APPEND sources ${source})
     endif()
   endforeach()
+  if(NOT sources)
+    continue()
+  endif()
+  set(target test_${module})
+  graspdb_add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    GRASPDB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+  set_target_properties(${target} PROPERTIES
+    UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRASPDB_TEST_UNITY_BATCH})
+  graspdb_add_suite_tests(${target} ${module})
 endforeach()
 
 # The custom-hand test includes the example's hand header (examples/custom_hand/).
-if(TARGET test_hand_custom_hand)
-  target_include_directories(test_hand_custom_hand PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+if(TARGET test_hand)
+  target_include_directories(test_hand PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 endif()
 
 # The builder's crash-safety test kills a real `graspdb build` process.
-if(TARGET test_database_builder_resume AND TARGET graspdb_cli)
-  target_compile_definitions(test_database_builder_resume PRIVATE
-    GRASPDB_CLI="$<TARGET_FILE:graspdb_cli>")
-  add_dependencies(test_database_builder_resume graspdb_cli)
+if(TARGET test_database AND TARGET graspdb_cli)
+  target_compile_definitions(test_database PRIVATE GRASPDB_CLI="$<TARGET_FILE:graspdb_cli>")
+  add_dependencies(test_database graspdb_cli)
+endif()
+
+# A filtered build holds only the chosen test files.
+if(NOT GRASPDB_TEST_FILTER STREQUAL "")
+  return()
 endif()
 
 # The installed package, used from a separate project exactly as a user would.
@@ -60,9 +70,10 @@ if(TARGET graspdb_cli)
   add_subdirectory(cli)
 endif()
 
-# Every public header compiles on its own: one translation unit per header, compiled only
-# (an object library), so a missing include fails the build. A sanitizer build has nothing
-# to add to that check and skips it.
+# Every public header compiles on its own: one translation unit per header, checked with
+# -fsyntax-only (tests/support/syntax_only.sh: parsing and template checking, no code), so a
+# missing include fails the build. A sanitizer build has nothing to add to that check and
+# skips it.
 if(NOT GRASPDB_SANITIZE)
   file(GLOB_RECURSE GRASPDB_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/graspdb/*.hpp)
@@ -76,6 +87,8 @@ if(NOT GRASPDB_SANITIZE)
   add_library(test_standalone_headers OBJECT ${header_units})
   target_link_libraries(test_standalone_headers PRIVATE graspdb::graspdb)
   graspdb_set_warnings(test_standalone_headers)
+  set_target_properties(test_standalone_headers PROPERTIES
+    CXX_COMPILER_LAUNCHER ${CMAKE_CURRENT_SOURCE_DIR}/support/syntax_only.sh)
 endif()
 
 # The include layering (module order, detail/ headers, the CLI on public headers only).
