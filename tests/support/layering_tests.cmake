@@ -1,7 +1,7 @@
 # The layering test (check_layering.cmake) on the sources, and the checker's own test on a tree
 # of deliberate violations (tests/data/layering/), which must report exactly those it lists.
 set(layering_script ${CMAKE_CURRENT_LIST_DIR}/check_layering.cmake)
-set(layering_fixture ${CMAKE_CURRENT_LIST_DIR}/../data/layering)
+get_filename_component(layering_fixture ${CMAKE_CURRENT_LIST_DIR}/../data/layering ABSOLUTE)
 add_test(NAME layering.includes
          COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
                  -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
