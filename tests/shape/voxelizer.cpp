@@ -18,7 +18,7 @@
 namespace graspdb {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // Generalised winding number of a closed mesh about p (van Oosterom and Strackee's solid
 // angle per triangle): an integer away from the surface, 1 inside an outward mesh.

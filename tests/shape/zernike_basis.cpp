@@ -16,7 +16,7 @@
 namespace graspdb {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // Gauss-Legendre nodes and weights on [0, 1] (Golub-Welsch would do; Newton on P_n is enough).
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {

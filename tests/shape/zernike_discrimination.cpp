@@ -23,7 +23,7 @@ struct Model {
   ZernikeDescriptor descriptor;
 };
 
-Pose random_pose(Rng& rng) {
+Pose random_pose_within_unit_box(Rng& rng) {
   Quat q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
   Pose pose = Pose::Identity();
   pose.linear() = q.normalized().toRotationMatrix();
@@ -51,7 +51,7 @@ const std::vector<Model>& models() {
       for (int i = 0; i < 5; ++i) {
         const double size = rng.uniform(0.05, 2.0);
         TriMesh mesh = scaled_about(random_member(label, rng), size, Vec3::Zero());
-        mesh = transformed(mesh, random_pose(rng));
+        mesh = transformed(mesh, random_pose_within_unit_box(rng));
         out.push_back({label, zernike_descriptor(mesh, {}, scratch)});
       }
     }
