@@ -24,7 +24,7 @@ Vec3 random_direction(std::mt19937_64& rng) {
   return d;
 }
 
-Pose random_pose(std::mt19937_64& rng) {
+Pose random_shape_pose(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   Pose p = Pose::Identity();
   p.linear() = Quat(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
@@ -208,7 +208,7 @@ TYPED_TEST(ShapeBattery, WorldBoundsAreTheBoxOfTheTransformedSurface) {
   const auto shape = TypeParam::make(0.002);
   const double r = TypeParam::rounding(0.002);
   for (int i = 0; i < 20; ++i) {
-    const Pose pose = random_pose(rng);
+    const Pose pose = random_shape_pose(rng);
     Aabb brute;
     for (const Vec3& q : TypeParam::core_samples()) {
       brute.extend(pose * q + Vec3::Constant(r));

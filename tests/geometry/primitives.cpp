@@ -70,7 +70,7 @@ bool every_normal_points_away_from(const TriMesh& mesh, Inner inner) {
 
 const auto origin = [](const Vec3&) { return Vec3::Zero(); };
 
-void expect_well_formed(const TriMesh& mesh) {
+void expect_well_formed_primitive(const TriMesh& mesh) {
   EXPECT_NO_THROW(validate(mesh, "primitive"));
   EXPECT_TRUE(every_edge_shared_once_each_way(mesh));
   EXPECT_TRUE(no_duplicate_vertices(mesh));
@@ -87,7 +87,7 @@ TEST(MakeBox, HasEightCornersAndTwelveOutwardTriangles) {
     EXPECT_DOUBLE_EQ(std::abs(v.y()), 1.0);
     EXPECT_DOUBLE_EQ(std::abs(v.z()), 1.5);
   }
-  expect_well_formed(box);
+  expect_well_formed_primitive(box);
   EXPECT_TRUE(every_normal_points_away_from(box, origin));
   // A prism over a rectangle: the divergence-theorem volume is exactly 1 * 2 * 3.
   EXPECT_NEAR(signed_volume(box), 6.0, 1e-12);
@@ -126,7 +126,7 @@ TEST(MakeIcosphere, EveryVertexLiesOnTheSphere) {
 TEST(MakeIcosphere, IsWatertightAndOutward) {
   for (int s = 0; s <= 2; ++s) {
     const TriMesh sphere = make_icosphere(2.0, s);
-    expect_well_formed(sphere);
+    expect_well_formed_primitive(sphere);
     EXPECT_TRUE(every_normal_points_away_from(sphere, origin));
   }
 }
@@ -144,7 +144,7 @@ TEST(MakeCylinder, CountsAndExtent) {
 
 TEST(MakeCylinder, IsWatertightAndOutward) {
   const TriMesh cylinder = make_cylinder(0.5, 2.0, 7);
-  expect_well_formed(cylinder);
+  expect_well_formed_primitive(cylinder);
   EXPECT_TRUE(every_normal_points_away_from(cylinder, origin));
 }
 
@@ -164,7 +164,7 @@ TEST(MakeCone, CountsAndApex) {
 
 TEST(MakeCone, IsWatertightAndOutward) {
   const TriMesh cone = make_cone(1.0, 3.0, 5);
-  expect_well_formed(cone);
+  expect_well_formed_primitive(cone);
   EXPECT_TRUE(every_normal_points_away_from(cone, [](const Vec3&) { return Vec3(0, 0, 1); }));
 }
 
@@ -184,7 +184,7 @@ TEST(MakeTorus, VerticesLieOnTheTubeAroundTheCoreCircle) {
 
 TEST(MakeTorus, IsWatertightAndWoundAwayFromTheCore) {
   const TriMesh torus = make_torus(1.0, 0.25, 9, 5);
-  expect_well_formed(torus);
+  expect_well_formed_primitive(torus);
   EXPECT_TRUE(every_normal_points_away_from(torus, [](const Vec3& p) {
     const double rho = std::hypot(p.x(), p.y());
     return Vec3(p.x() / rho, p.y() / rho, 0.0);
@@ -208,7 +208,7 @@ TEST(MakeCapsule, CountsAndExtent) {
 TEST(MakeCapsule, IsWatertightAndOutward) {
   for (int rings : {1, 2, 5}) {
     const TriMesh capsule = make_capsule(0.5, 2.0, 6, rings);
-    expect_well_formed(capsule);
+    expect_well_formed_primitive(capsule);
     EXPECT_TRUE(every_normal_points_away_from(
         capsule, [](const Vec3& p) { return Vec3(0.0, 0.0, std::clamp(p.z(), -1.0, 1.0)); }));
   }

@@ -14,7 +14,7 @@
 namespace graspdb {
 namespace {
 
-Pose random_pose(std::mt19937_64& rng) {
+Pose random_rigid_motion(std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   Quat q(normal(rng), normal(rng), normal(rng), normal(rng));
   q.normalize();
@@ -70,7 +70,7 @@ TEST(PrincipalAxes, BoxVariancesMatchTheFaceIntegrals) {
 TEST(PrincipalAxes, RecoversTheLongAxisOfARotatedElongatedBox) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 10; ++trial) {
-    const Pose pose = random_pose(rng);
+    const Pose pose = random_rigid_motion(rng);
     const PrincipalFrame frame = principal_axes(moved(make_box(Vec3(4.0, 1.0, 0.5)), pose));
     expect_orthonormal_right_handed(frame);
     EXPECT_NEAR(std::abs(frame.rotation.col(0).dot(pose.linear().col(0))), 1.0, 1e-12);
@@ -130,7 +130,7 @@ TEST(PrincipalAxes, FrameRotatesWithTheMesh) {
   for (const TriMesh* mesh : {&skewed, &symmetric}) {
     const PrincipalFrame base = principal_axes(*mesh);
     for (int trial = 0; trial < 10; ++trial) {
-      const Pose pose = random_pose(rng);
+      const Pose pose = random_rigid_motion(rng);
       const PrincipalFrame frame = principal_axes(moved(*mesh, pose));
       EXPECT_TRUE(frame.rotation.isApprox(pose.linear() * base.rotation, 1e-10));
       EXPECT_NEAR((frame.center - pose * base.center).norm(), 0.0, 1e-12);
