@@ -92,6 +92,7 @@
 #include "graspdb/planner/search_space.hpp"
 // database
 #include "graspdb/database/build_jobs.hpp"
+#include "graspdb/database/build_options.hpp"
 #include "graspdb/database/builder.hpp"
 #include "graspdb/database/cgdb_text.hpp"
 #include "graspdb/database/cla.hpp"

@@ -16,13 +16,12 @@
 /// is free before approaching.
 ///
 /// Parallelism and determinism: neighbours, alignments and stored grasps are gathered on the
-/// calling thread; the transfers (independent of each other) run on `threads` workers, each
-/// with its own `HandScratch`, into per-transfer slots; results are then sorted by epsilon,
-/// ties by transfer order. The grasps returned are therefore the same at any thread count
-/// (only the timings differ).
+/// calling thread; the transfers (independent of each other) run on `threads` threads
+/// (`parallel_map`, `core/parallel.hpp`), each with its own `HandScratch`, their results in
+/// transfer order; the kept grasps are then sorted by epsilon, ties by transfer order. The
+/// grasps returned are therefore the same at any thread count (only the timings differ).
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -30,11 +29,11 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/parallel.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/hand/autograsp.hpp"
 #include "graspdb/hand/collision.hpp"
@@ -248,11 +247,157 @@ std::optional<TransferredGrasp> transfer_grasp(const Hand<H>& hand, const Object
   return out;
 }
 
+/// Throws `Error` for invalid options, an empty source or a query radius not positive and finite.
+inline void check_plan_inputs(std::span<const SourceModel> models, const NeighbourQuery& query,
+                              const DatabasePlannerOptions& options) {
+  check_database_options(options);
+  if (models.empty()) throw Error("database planner", "source", "has no models");
+  if (!(std::isfinite(query.approximate_radius) && query.approximate_radius > 0.0)) {
+    throw Error("database planner", "query", "approximate radius must be positive and finite");
+  }
+}
+
+/// The poses that bring neighbour `m`'s frame onto the model's under `options.alignment`, each
+/// with the PCA candidate it came from. `versions` are the neighbour's selected scaled versions:
+/// ICP refines against the one nearest the model's size, scaled to it for the matching.
+template <GraspSource S>
+std::vector<std::pair<Pose, int>> neighbour_alignments(const S& source, const SourceModel& m,
+                                                       std::span<const SourceScale> versions,
+                                                       const Object& object, const AlignmentFrame& model_frame,
+                                                       const NeighbourQuery& query,
+                                                       const DatabasePlannerOptions& options) {
+  const AlignmentFrame frame{m.center_of_mass, m.principal_axes};
+  std::vector<std::pair<Pose, int>> alignments;
+  if (options.alignment == AlignmentMode::pca) {
+    alignments.emplace_back(pca_alignment(model_frame, frame, 0), 0);
+  } else if (options.alignment == AlignmentMode::pca_all_candidates) {
+    for (int c = 0; c < 4; ++c) alignments.emplace_back(pca_alignment(model_frame, frame, c), c);
+  } else {
+    if constexpr (GraspSourceWithGeometry<S>) {
+      const SourceScale* nearest = &versions.front();
+      for (const SourceScale& v : versions) {
+        if (std::abs(std::log(v.approximate_radius / query.approximate_radius)) <
+            std::abs(std::log(nearest->approximate_radius / query.approximate_radius))) {
+          nearest = &v;
+        }
+      }
+      const auto starts = pca_alignment_candidates(model_frame, frame);
+      IcpOptions icp = options.icp;
+      icp.seed = Rng::derived(options.seed, static_cast<std::uint64_t>(m.id))();
+      const IcpResult r = refine_alignment_icp(source.mesh(nearest->scaled_model_id), object, starts,
+                                               query.approximate_radius / nearest->approximate_radius, icp);
+      alignments.emplace_back(r.alignment, r.start);
+    } else {
+      throw Error("database planner", "alignment", "pca+icp needs a grasp source with geometry (mesh())");
+    }
+  }
+  return alignments;
+}
+
+/// The grasps `source` stores for the hand on each of `versions`, checked (`check_stored_grasp`).
+template <HandModel H, GraspSource S>
+std::vector<std::vector<Grasp>> stored_grasps(const Hand<H>& hand, const S& source,
+                                              std::span<const SourceScale> versions) {
+  std::vector<std::vector<Grasp>> stored;
+  for (const SourceScale& v : versions) {
+    stored.push_back(source.grasps(v.scaled_model_id, std::string(hand.name())));
+    for (std::size_t i = 0; i < stored.back().size(); ++i) check_stored_grasp(hand, stored.back()[i], v.scaled_model_id, i);
+  }
+  return stored;
+}
+
+/// Appends neighbour `neighbour`'s transfers to `tasks`: up to `cap` stored grasps taken
+/// alternately from each version (`stored[v]` of `versions[v]`), each in every alignment.
+inline void append_transfers(std::vector<TransferTask>& tasks, std::size_t neighbour,
+                             std::span<const SourceScale> versions, const std::vector<std::vector<Grasp>>& stored,
+                             std::span<const std::pair<Pose, int>> alignments, std::size_t cap) {
+  std::size_t taken = 0;
+  for (std::size_t i = 0; taken < cap; ++i) {
+    bool any = false;
+    for (std::size_t v = 0; v < versions.size() && taken < cap; ++v) {
+      const std::vector<Grasp>& list = stored[v];
+      if (i >= list.size()) continue;
+      any = true;
+      ++taken;
+      for (const auto& [alignment, candidate] : alignments) {
+        TransferTask t;
+        t.pose = alignment * list[i].pregrasp_pose;
+        t.dofs = list[i].pregrasp_dofs;
+        t.neighbour = neighbour;
+        t.scaled_model_id = versions[v].scaled_model_id;
+        t.scale = versions[v].scale;
+        t.source_grasp = i;
+        t.candidate = candidate;
+        t.eigen = list[i].pregrasp_eigen;
+        t.source_epsilon = list[i].epsilon;
+        tasks.push_back(std::move(t));
+      }
+    }
+    if (!any) break;
+  }
+}
+
+/// Every transfer of the plan, neighbour by neighbour in the policy's order (`neighbours` index
+/// `models`, the source's; each task copies what it needs of its stored grasp).
+template <HandModel H, GraspSource S>
+std::vector<TransferTask> gather_transfers(const Hand<H>& hand, const Object& object, const S& source,
+                                           std::span<const SourceModel> models, const NeighbourQuery& query,
+                                           std::span<const Neighbour> neighbours,
+                                           const DatabasePlannerOptions& options) {
+  const AlignmentFrame model_frame = alignment_frame(object);
+  const std::size_t cap = options.max_grasps_per_neighbour > 0
+                              ? static_cast<std::size_t>(options.max_grasps_per_neighbour)
+                              : std::numeric_limits<std::size_t>::max();
+  std::vector<TransferTask> tasks;
+  for (std::size_t n = 0; n < neighbours.size(); ++n) {
+    const SourceModel& m = models[neighbours[n].index];
+    const std::vector<SourceScale> versions = select_scales(m.scales, query.approximate_radius);
+    if (versions.empty()) continue;
+    const auto alignments = neighbour_alignments(source, m, versions, object, model_frame, query, options);
+    append_transfers(tasks, n, versions, stored_grasps(hand, source, versions), alignments, cap);
+  }
+  return tasks;
+}
+
+/// One transfer's outcome and its wall time (s).
+struct TimedTransfer {
+  std::optional<TransferredGrasp> grasp;
+  double seconds = 0.0;
+};
+
+/// The transfers that kept a grasp, in transfer order, with their neighbour's id, name and rank.
+inline std::vector<TransferredGrasp> kept_grasps(std::vector<TimedTransfer>& transfers,
+                                                 std::span<const TransferTask> tasks,
+                                                 std::span<const Neighbour> neighbours,
+                                                 std::span<const SourceModel> models) {
+  std::vector<TransferredGrasp> kept;
+  for (std::size_t i = 0; i < transfers.size(); ++i) {
+    if (!transfers[i].grasp) continue;
+    TransferredGrasp g = std::move(*transfers[i].grasp);
+    const Neighbour& n = neighbours[tasks[i].neighbour];
+    g.neighbour_id = n.id;
+    g.neighbour_name = models[n.index].name;
+    g.neighbour_rank = n.rank;
+    kept.push_back(std::move(g));
+  }
+  return kept;
+}
+
+/// Sorts `grasps` by epsilon, descending (ties keep their order), and keeps the first
+/// `max_results` (0: all).
+inline void rank_by_epsilon(std::vector<TransferredGrasp>& grasps, int max_results) {
+  std::stable_sort(grasps.begin(), grasps.end(),
+                   [](const TransferredGrasp& a, const TransferredGrasp& b) { return a.grasp.epsilon > b.grasp.epsilon; });
+  if (max_results > 0 && grasps.size() > static_cast<std::size_t>(max_results)) {
+    grasps.resize(static_cast<std::size_t>(max_results));
+  }
+}
+
 }  // namespace detail
 
 /// Plans grasps of `object` (the new model, its own frame) for `hand` from the grasps `source`
 /// stores for its neighbours under `policy` (Algorithm 1; see the file comment). `query`
-/// describes the object to the policy (descriptor, classes, approximate radius: the radius
+/// describes the object to the policy (descriptor, label, approximate radius: the radius
 /// also picks the scaled versions). Throws `Error` for an empty source, invalid options, a
 /// stored grasp of another hand or with NaN pose/DOFs, a neighbour frame that is not a proper
 /// rotation, or `pca_icp` on a source without geometry.
@@ -263,133 +408,42 @@ DatabasePlanResult plan_from_database(const Hand<H>& hand, const Object& object,
   using Clock = std::chrono::steady_clock;
   const auto start_time = Clock::now();
   const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  detail::check_database_options(options);
   const std::span<const SourceModel> models = source.models();
-  if (models.empty()) throw Error("database planner", "source", "has no models");
-  if (!(std::isfinite(query.approximate_radius) && query.approximate_radius > 0.0)) {
-    throw Error("database planner", "query", "approximate radius must be positive and finite");
-  }
+  detail::check_plan_inputs(models, query, options);
 
   DatabasePlanResult result;
   result.neighbours = policy.select(models, query, static_cast<std::size_t>(options.k), options.excluded, options.seed);
-  const AlignmentFrame model_frame = alignment_frame(object);
-  const std::string hand_name(hand.name());
-
-  // Gather the transfers (each copies what it needs of its stored grasp).
-  std::vector<std::vector<Grasp>> stored;
-  std::vector<detail::TransferTask> tasks;
-  for (std::size_t n = 0; n < result.neighbours.size(); ++n) {
-    const SourceModel& m = models[result.neighbours[n].index];
-    const std::vector<SourceScale> versions = select_scales(m.scales, query.approximate_radius);
-    if (versions.empty()) continue;
-    const AlignmentFrame frame{m.center_of_mass, m.principal_axes};
-    std::vector<std::pair<Pose, int>> alignments;
-    if (options.alignment == AlignmentMode::pca) {
-      alignments.emplace_back(pca_alignment(model_frame, frame, 0), 0);
-    } else if (options.alignment == AlignmentMode::pca_all_candidates) {
-      for (int c = 0; c < 4; ++c) alignments.emplace_back(pca_alignment(model_frame, frame, c), c);
-    } else {
-      if constexpr (GraspSourceWithGeometry<S>) {
-        // Refine against the version nearest the model's size, scaled to it for the matching.
-        const SourceScale* nearest = &versions.front();
-        for (const SourceScale& v : versions) {
-          if (std::abs(std::log(v.approximate_radius / query.approximate_radius)) <
-              std::abs(std::log(nearest->approximate_radius / query.approximate_radius))) {
-            nearest = &v;
-          }
-        }
-        const auto starts = pca_alignment_candidates(model_frame, frame);
-        IcpOptions icp = options.icp;
-        icp.seed = Rng::derived(options.seed, static_cast<std::uint64_t>(m.id))();
-        const IcpResult r = refine_alignment_icp(source.mesh(nearest->scaled_model_id), object, starts,
-                                                 query.approximate_radius / nearest->approximate_radius, icp);
-        alignments.emplace_back(r.alignment, r.start);
-      } else {
-        throw Error("database planner", "alignment", "pca+icp needs a grasp source with geometry (mesh())");
-      }
-    }
-    // The stored grasps of each version; then up to the cap, alternately from each.
-    const std::size_t first = stored.size();
-    for (const SourceScale& v : versions) {
-      stored.push_back(source.grasps(v.scaled_model_id, hand_name));
-      for (std::size_t i = 0; i < stored.back().size(); ++i) {
-        detail::check_stored_grasp(hand, stored.back()[i], v.scaled_model_id, i);
-      }
-    }
-    const std::size_t cap = options.max_grasps_per_neighbour > 0
-                                ? static_cast<std::size_t>(options.max_grasps_per_neighbour)
-                                : std::numeric_limits<std::size_t>::max();
-    std::size_t taken = 0;
-    for (std::size_t i = 0; taken < cap; ++i) {
-      bool any = false;
-      for (std::size_t v = 0; v < versions.size() && taken < cap; ++v) {
-        const std::vector<Grasp>& list = stored[first + v];
-        if (i >= list.size()) continue;
-        any = true;
-        ++taken;
-        for (const auto& [alignment, candidate] : alignments) {
-          detail::TransferTask t;
-          t.pose = alignment * list[i].pregrasp_pose;
-          t.dofs = list[i].pregrasp_dofs;
-          t.neighbour = n;
-          t.scaled_model_id = versions[v].scaled_model_id;
-          t.scale = versions[v].scale;
-          t.source_grasp = i;
-          t.candidate = candidate;
-          t.eigen = list[i].pregrasp_eigen;
-          t.source_epsilon = list[i].epsilon;
-          tasks.push_back(std::move(t));
-        }
-      }
-      if (!any) break;
-    }
-  }
+  const std::vector<detail::TransferTask> tasks =
+      detail::gather_transfers(hand, object, source, models, query, result.neighbours, options);
   result.preparation_seconds = since(start_time);
 
   result.transfers = static_cast<int>(tasks.size());
-  std::vector<std::optional<TransferredGrasp>> slots(tasks.size());
-  std::vector<double> busy(static_cast<std::size_t>(options.threads), 0.0);
-  // Runs job(i, scratch) for i in [0, n) on the workers, each with its own scratch.
-  const auto parallel = [&](std::size_t n, auto&& job) {
-    std::atomic<std::size_t> next{0};
-    const auto work = [&](std::size_t worker) {
-      HandScratch<H> scratch;
-      const auto t0 = Clock::now();
-      for (std::size_t i = next++; i < n; i = next++) job(i, scratch);
-      busy[worker] += since(t0);
-    };
-    const int workers = std::max(1, std::min<int>(options.threads, static_cast<int>(n)));
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work, static_cast<std::size_t>(w));
-    work(0);
-    for (std::thread& t : pool) t.join();
-  };
-  parallel(tasks.size(), [&](std::size_t i, HandScratch<H>& scratch) {
-    slots[i] = detail::transfer_grasp(hand, object, tasks[i], options, scratch);
-  });
-
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (!slots[i]) continue;
-    TransferredGrasp g = std::move(*slots[i]);
-    const Neighbour& n = result.neighbours[tasks[i].neighbour];
-    g.neighbour_id = n.id;
-    g.neighbour_name = models[n.index].name;
-    g.neighbour_rank = n.rank;
-    result.grasps.push_back(std::move(g));
-  }
+  const auto hand_scratch = [] { return HandScratch<H>{}; };
+  std::vector<detail::TimedTransfer> transfers =
+      parallel_map(tasks.size(), options.threads, hand_scratch, [&](std::size_t i, HandScratch<H>& scratch) {
+        const auto t0 = Clock::now();
+        std::optional<TransferredGrasp> g = detail::transfer_grasp(hand, object, tasks[i], options, scratch);
+        return detail::TimedTransfer{std::move(g), since(t0)};
+      });
+  for (const detail::TimedTransfer& t : transfers) result.transfer_seconds += t.seconds;
+  result.grasps = detail::kept_grasps(transfers, tasks, result.neighbours, models);
   result.kept = static_cast<int>(result.grasps.size());
-  std::stable_sort(result.grasps.begin(), result.grasps.end(),
-                   [](const TransferredGrasp& a, const TransferredGrasp& b) { return a.grasp.epsilon > b.grasp.epsilon; });
-  if (options.max_results > 0 && result.grasps.size() > static_cast<std::size_t>(options.max_results)) {
-    result.grasps.resize(static_cast<std::size_t>(options.max_results));
-  }
+  detail::rank_by_epsilon(result.grasps, options.max_results);
+
   if (options.volume) {
-    parallel(result.grasps.size(), [&](std::size_t i, HandScratch<H>& scratch) {
-      Grasp& g = result.grasps[i].grasp;
-      g.volume = hand_grasp_quality(hand, object, g.contacts, scratch, VolumePolicy::if_form_closure).volume;
-    });
+    const auto volumes =
+        parallel_map(result.grasps.size(), options.threads, hand_scratch, [&](std::size_t i, HandScratch<H>& scratch) {
+          const auto t0 = Clock::now();
+          const Grasp& g = result.grasps[i].grasp;
+          const double volume =
+              hand_grasp_quality(hand, object, g.contacts, scratch, VolumePolicy::if_form_closure).volume;
+          return std::pair{volume, since(t0)};
+        });
+    for (std::size_t i = 0; i < volumes.size(); ++i) {
+      result.grasps[i].grasp.volume = volumes[i].first;
+      result.transfer_seconds += volumes[i].second;
+    }
   }
-  for (const double b : busy) result.transfer_seconds += b;
   result.seconds = since(start_time);
   return result;
 }

@@ -9,19 +9,21 @@
 ///
 /// Determinism: the parent runs in batches of `parent_steps` steps; after each batch the best
 /// `children_per_batch` seeds are refined, each child seeded from the run seed and its index,
-/// on a pool of `threads` workers, and their results merged in child order. The grasps found
+/// on `threads` threads (`parallel_map`, `core/parallel.hpp`), and their results merged in
+/// child order. The grasps found
 /// therefore depend on the seed and the settings, not on the thread count or on timing (only
 /// where the time limit cuts a run short does the wall clock matter).
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <thread>
+#include <utility>
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/parallel.hpp"
 #include "graspdb/core/random.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/planner/annealing.hpp"
@@ -87,159 +89,213 @@ inline const char* planner_status_name(PlannerStatus s) noexcept {
 }
 
 
-/// Runs the eigengrasp planner on `object` with `hand`. Throws `Error` for invalid options.
-template <HandModel H>
-EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& object,
-                                        const EigengraspPlannerOptions& options = {}) {
-  if (options.grasps < 0 || !(options.time_limit >= 0.0) || options.threads < 1 ||
-      options.parent_steps < 1 || options.children_per_batch < 1 || options.child_steps < 1 ||
-      options.max_seeds < 1 || !(options.distance >= 0.0)) {
+namespace detail {
+
+inline void check_eigengrasp_options(const EigengraspPlannerOptions& o) {
+  if (o.grasps < 0 || !(o.time_limit >= 0.0) || o.threads < 1 || o.parent_steps < 1 ||
+      o.children_per_batch < 1 || o.child_steps < 1 || o.max_seeds < 1 || !(o.distance >= 0.0)) {
     throw Error("EigengraspPlannerOptions", "", "counts must be positive, limits non-negative");
   }
-  using Clock = std::chrono::steady_clock;
-  const auto start_time = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start_time).count(); };
-  const SearchSpace<H> space(hand, object);
+}
+
+/// The parent search: simulated annealing over pre-grasps with the default schedule on the
+/// guided energy, states in collision or within `distance` of the avoid list illegal; states
+/// whose energy crosses `seed_energy` become seeds (at most `max_seeds`, unique within
+/// `distance`, best first). Its hand, object, space and options must outlive it.
+template <HandModel H>
+class ParentSearch {
+ public:
   using Vector = typename SearchSpace<H>::Vector;
-  constexpr int dim = SearchSpace<H>::dim;
-  constexpr int eigen_dim = SearchSpace<H>::eigen_dim;
-  const double radius = object.max_radius();
-  const GuidedEnergy<H> parent_energy(hand);
-  const AutograspEnergy<H> child_energy(options.child_quality);
-  HandScratch<H> scratch;
-
-  EigengraspPlannerResult result;
-  std::vector<HandState<H>> avoid;
-  const auto near_avoided = [&](const HandState<H>& s) {
-    for (const auto& a : avoid) {
-      if (state_distance(s, a, radius) < options.distance) return true;
-    }
-    return false;
-  };
-
-  // The parent starts at the origin posture, the approach frame at the centre (GraspIt! 2010
-  // resets every variable to 0).
-  Vector start = Vector::Zero();
-  SimulatedAnnealing<dim> parent(AnnealingSchedule::graspit_default(), space.variables(), start,
-                                 Rng::derived(options.seed, 0)());
-  const auto parent_legal = [&](const Vector& v) {
-    const HandState<H> s = space.state(v);
-    return !near_avoided(s) && !in_collision(hand, s, object, scratch);
-  };
-  const auto parent_eval = [&](const Vector& v) {
-    return parent_energy(hand, object, space.state(v), scratch);
-  };
-
   struct Seed {
     Vector v;
     double energy;
   };
-  std::vector<Seed> seeds;
-  const auto add_seed = [&](const Vector& v, double e) {
-    const HandState<H> s = space.state(v);
-    for (Seed& old : seeds) {
-      if (state_distance(space.state(old.v), s, radius) < options.distance) {
+
+  // The parent starts at the origin posture, the approach frame at the centre (GraspIt! 2010
+  // resets every variable to 0).
+  ParentSearch(const Hand<H>& hand, const Object& object, const SearchSpace<H>& space,
+               const EigengraspPlannerOptions& options)
+      : hand_(hand),
+        object_(object),
+        space_(space),
+        options_(options),
+        radius_(object.max_radius()),
+        energy_(hand),
+        annealing_(AnnealingSchedule::graspit_default(), space.variables(), Vector::Zero(),
+                   Rng::derived(options.seed, 0)()) {}
+
+  /// `parent_steps` annealing steps, collecting seeds; returns the energy evaluations. The
+  /// parent re-anneals every `parent_restart` steps.
+  std::int64_t run_batch() {
+    const auto legal = [&](const Vector& v) {
+      const HandState<H> s = space_.state(v);
+      return !near_avoided(s) && !in_collision(hand_, s, object_, scratch_);
+    };
+    const auto energy = [&](const Vector& v) { return energy_(hand_, object_, space_.state(v), scratch_); };
+    std::int64_t evaluations = 0;
+    for (int step = 0; step < options_.parent_steps; ++step) {
+      const AnnealingStep r = annealing_.step(energy, legal);
+      evaluations += r.energy_evaluations;
+      if (r.jumped() && annealing_.energy() < options_.seed_energy) add_seed(annealing_.state(), annealing_.energy());
+      if (annealing_.step_count() >= options_.parent_restart) annealing_.reset();
+    }
+    return evaluations;
+  }
+
+  /// Hands out the best seeds, at most `children_per_batch`: each joins the avoid list, and
+  /// the parent re-anneals when it sits on one.
+  std::vector<Seed> hand_out_seeds() {
+    std::vector<Seed> batch;
+    while (!seeds_.empty() && static_cast<int>(batch.size()) < options_.children_per_batch) {
+      batch.push_back(seeds_.front());
+      seeds_.erase(seeds_.begin());
+      avoid_.push_back(space_.state(batch.back().v));
+      if (state_distance(space_.state(annealing_.state()), avoid_.back(), radius_) < options_.distance) {
+        annealing_.reset();
+      }
+    }
+    return batch;
+  }
+
+  /// Makes `s` illegal for the parent from now on (a harvested pre-grasp).
+  void avoid(const HandState<H>& s) { avoid_.push_back(s); }
+
+  /// Seeds collected so far.
+  int seeds_collected() const noexcept { return seeds_collected_; }
+
+ private:
+  bool near_avoided(const HandState<H>& s) const {
+    for (const auto& a : avoid_) {
+      if (state_distance(s, a, radius_) < options_.distance) return true;
+    }
+    return false;
+  }
+
+  void add_seed(const Vector& v, double e) {
+    const auto by_energy = [](const Seed& a, const Seed& b) { return a.energy < b.energy; };
+    const HandState<H> s = space_.state(v);
+    for (Seed& old : seeds_) {
+      if (state_distance(space_.state(old.v), s, radius_) < options_.distance) {
         if (e < old.energy) old = {v, e};
-        std::sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) { return a.energy < b.energy; });
+        std::sort(seeds_.begin(), seeds_.end(), by_energy);
         return;
       }
     }
-    if (static_cast<int>(seeds.size()) >= options.max_seeds) {
-      if (!(e < seeds.back().energy)) return;
-      seeds.pop_back();
+    if (static_cast<int>(seeds_.size()) >= options_.max_seeds) {
+      if (!(e < seeds_.back().energy)) return;
+      seeds_.pop_back();
     }
-    seeds.push_back({v, e});
-    ++result.seeds;
-    std::sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) { return a.energy < b.energy; });
-  };
+    seeds_.push_back({v, e});
+    ++seeds_collected_;
+    std::sort(seeds_.begin(), seeds_.end(), by_energy);
+  }
 
-  // Children: confidence 0.65 on position, 0.5 on posture (GraspIt!'s).
-  auto child_variables = space.variables();
-  for (int i = 0; i < dim; ++i) child_variables[static_cast<std::size_t>(i)].confidence = i < eigen_dim ? 0.5 : 0.65;
-  struct ChildResult {
-    Vector best;
-    double energy = std::numeric_limits<double>::infinity();
-    std::int64_t evaluations = 0;
-    bool found = false;
-    Grasp grasp;
-  };
-  std::uint64_t child_index = 0;
-  std::vector<Grasp> found;
+  const Hand<H>& hand_;
+  const Object& object_;
+  const SearchSpace<H>& space_;
+  const EigengraspPlannerOptions& options_;
+  double radius_;
+  GuidedEnergy<H> energy_;
+  SimulatedAnnealing<SearchSpace<H>::dim> annealing_;
+  HandScratch<H> scratch_;
+  std::vector<Seed> seeds_;
+  std::vector<HandState<H>> avoid_;
+  int seeds_collected_ = 0;
+};
 
-  while (static_cast<int>(found.size()) < options.grasps) {
-    if (elapsed() >= options.time_limit) {
-      result.status = PlannerStatus::time_limit;
-      break;
-    }
-    for (int step = 0; step < options.parent_steps; ++step) {
-      const AnnealingStep r = parent.step(parent_eval, parent_legal);
-      result.evaluations += r.energy_evaluations;
-      if (r.jumped() && parent.energy() < options.seed_energy) add_seed(parent.state(), parent.energy());
-      if (parent.step_count() >= options.parent_restart) parent.reset();
-    }
-    // Hand out the best seeds.
-    std::vector<Seed> batch;
-    while (!seeds.empty() && static_cast<int>(batch.size()) < options.children_per_batch) {
-      batch.push_back(seeds.front());
-      seeds.erase(seeds.begin());
-      avoid.push_back(space.state(batch.back().v));
-      if (state_distance(space.state(parent.state()), avoid.back(), radius) < options.distance) parent.reset();
-    }
-    if (batch.empty()) continue;
-    std::vector<ChildResult> children(batch.size());
-    std::vector<std::uint64_t> child_seeds(batch.size());
-    for (std::size_t i = 0; i < batch.size(); ++i) child_seeds[i] = Rng::derived(options.seed, ++child_index)();
-    std::atomic<std::size_t> next{0};
-    const auto work = [&] {
-      HandScratch<H> local;
-      for (std::size_t i = next++; i < batch.size(); i = next++) {
-        ChildResult& out = children[i];
-        SimulatedAnnealing<dim> child(AnnealingSchedule::strict(), child_variables, batch[i].v,
-                                      child_seeds[i]);
-        child.set_target(batch[i].v);
-        const auto legal = [&](const Vector& v) { return !in_collision(hand, space.state(v), object, local); };
-        const auto eval = [&](const Vector& v) { return child_energy(hand, object, space.state(v), local); };
-        for (int step = 0; step < options.child_steps; ++step) {
-          const AnnealingStep r = child.step(eval, legal);
-          out.evaluations += r.energy_evaluations;
-          if (r.energy_evaluations > 0 && r.candidate_energy < out.energy && child.energy() == r.candidate_energy) {
-            out.energy = r.candidate_energy;
-            out.best = child.state();
-          }
-        }
-        if (out.energy < 0.0) {
-          const auto outcome = child_energy.develop(hand, object, space.state(out.best), local, true);
-          if (outcome.quality.form_closure && outcome.quality.epsilon > 0.0) {
-            out.found = true;
-            out.grasp = detail::grasp_record(hand, space, out.best, outcome, out.energy);
-          }
-        }
-      }
-    };
-    const int workers = std::min<int>(options.threads, static_cast<int>(batch.size()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      ChildResult& c = children[i];
-      ++result.refinements;
-      result.evaluations += c.evaluations;
-      if (!c.found) continue;
-      const HandState<H> pre = space.state(c.best);
-      bool apart = true;
-      for (const Grasp& g : found) {
-        HandState<H> other = pre;
-        other.pose = g.pregrasp_pose;
-        apart = apart && state_distance(pre, other, radius) >= options.distance;
-      }
-      avoid.push_back(pre);
-      if (apart && static_cast<int>(found.size()) < options.grasps) found.push_back(std::move(c.grasp));
+/// What one child found: its best state and energy, and the grasp developed there.
+template <HandModel H>
+struct ChildResult {
+  typename SearchSpace<H>::Vector best;
+  double energy = std::numeric_limits<double>::infinity();
+  std::int64_t evaluations = 0;
+  bool found = false;
+  Grasp grasp;
+};
+
+/// The children's refinement of seeds: the strict schedule for `child_steps` steps, biased
+/// toward the seed with GraspIt!'s confidence 0.65 on position and 0.5 on posture, on the
+/// autograsp energy. `refine` is const and may run on many threads, each with its scratch.
+template <HandModel H>
+class ChildRefinement {
+ public:
+  using Vector = typename SearchSpace<H>::Vector;
+
+  ChildRefinement(const Hand<H>& hand, const Object& object, const SearchSpace<H>& space,
+                  const EigengraspPlannerOptions& options)
+      : hand_(hand), object_(object), space_(space), energy_(options.child_quality), steps_(options.child_steps),
+        variables_(space.variables()) {
+    for (int i = 0; i < SearchSpace<H>::dim; ++i) {
+      variables_[static_cast<std::size_t>(i)].confidence = i < SearchSpace<H>::eigen_dim ? 0.5 : 0.65;
     }
   }
 
+  /// Refines `seed` with the annealing seeded by `rng_seed`; its best state, when its energy
+  /// is negative, is developed into a grasp, kept when form closure with epsilon > 0.
+  ChildResult<H> refine(const Vector& seed, std::uint64_t rng_seed, HandScratch<H>& scratch) const {
+    ChildResult<H> out;
+    SimulatedAnnealing<SearchSpace<H>::dim> child(AnnealingSchedule::strict(), variables_, seed, rng_seed);
+    child.set_target(seed);
+    const auto legal = [&](const Vector& v) { return !in_collision(hand_, space_.state(v), object_, scratch); };
+    const auto energy = [&](const Vector& v) { return energy_(hand_, object_, space_.state(v), scratch); };
+    for (int step = 0; step < steps_; ++step) {
+      const AnnealingStep r = child.step(energy, legal);
+      out.evaluations += r.energy_evaluations;
+      if (r.energy_evaluations > 0 && r.candidate_energy < out.energy && child.energy() == r.candidate_energy) {
+        out.energy = r.candidate_energy;
+        out.best = child.state();
+      }
+    }
+    if (out.energy < 0.0) {
+      const auto outcome = energy_.develop(hand_, object_, space_.state(out.best), scratch, true);
+      if (outcome.quality.form_closure && outcome.quality.epsilon > 0.0) {
+        out.found = true;
+        out.grasp = grasp_record(hand_, space_, out.best, outcome, out.energy);
+      }
+    }
+    return out;
+  }
+
+ private:
+  const Hand<H>& hand_;
+  const Object& object_;
+  const SearchSpace<H>& space_;
+  AutograspEnergy<H> energy_;
+  int steps_;
+  typename SimulatedAnnealing<SearchSpace<H>::dim>::Variables variables_;
+};
+
+/// Merges a batch's children in child order: each found pre-grasp joins the parent's avoid
+/// list, and its grasp is kept when its pre-grasp is at least `distance` from those already
+/// kept, up to `grasps`.
+template <HandModel H>
+void merge_children(std::vector<ChildResult<H>>& children, const SearchSpace<H>& space, double radius,
+                    const EigengraspPlannerOptions& options, ParentSearch<H>& parent,
+                    std::vector<Grasp>& found, EigengraspPlannerResult& result) {
+  for (ChildResult<H>& c : children) {
+    ++result.refinements;
+    result.evaluations += c.evaluations;
+    if (!c.found) continue;
+    const HandState<H> pre = space.state(c.best);
+    bool apart = true;
+    for (const Grasp& g : found) {
+      HandState<H> other = pre;
+      other.pose = g.pregrasp_pose;
+      apart = apart && state_distance(pre, other, radius) >= options.distance;
+    }
+    parent.avoid(pre);
+    if (apart && static_cast<int>(found.size()) < options.grasps) found.push_back(std::move(c.grasp));
+  }
+}
+
+/// Polishes every grasp of `found` when `options.polish` (`polish_grasp`), and records the
+/// polish statistics and the mean epsilon before and after in `result`.
+template <HandModel H>
+void polish_found(const Hand<H>& hand, const Object& object, const SearchSpace<H>& space,
+                  const EigengraspPlannerOptions& options, std::vector<Grasp>& found,
+                  EigengraspPlannerResult& result) {
   if (options.polish) {
-    const auto polish_start = Clock::now();
+    const auto polish_start = std::chrono::steady_clock::now();
     double before = 0.0, after = 0.0;
     for (Grasp& g : found) {
       before += g.epsilon;
@@ -248,7 +304,7 @@ EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& objec
       g = p.grasp;
       after += g.epsilon;
     }
-    result.polish_seconds = std::chrono::duration<double>(Clock::now() - polish_start).count();
+    result.polish_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - polish_start).count();
     if (!found.empty()) {
       result.epsilon_before_polish = before / static_cast<double>(found.size());
       result.epsilon_after_polish = after / static_cast<double>(found.size());
@@ -258,10 +314,49 @@ EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& objec
     for (const Grasp& g : found) sum += g.epsilon;
     result.epsilon_before_polish = result.epsilon_after_polish = sum / static_cast<double>(found.size());
   }
+}
+
+}  // namespace detail
+
+/// Runs the eigengrasp planner on `object` with `hand` (see the file comment). Throws `Error`
+/// for invalid options.
+template <HandModel H>
+EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& object,
+                                        const EigengraspPlannerOptions& options = {}) {
+  detail::check_eigengrasp_options(options);
+  using Clock = std::chrono::steady_clock;
+  const auto start_time = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start_time).count(); };
+  const SearchSpace<H> space(hand, object);
+  detail::ParentSearch<H> parent(hand, object, space, options);
+  const detail::ChildRefinement<H> children(hand, object, space, options);
+  const auto hand_scratch = [] { return HandScratch<H>{}; };
+
+  EigengraspPlannerResult result;
+  std::vector<Grasp> found;
+  std::uint64_t child_index = 0;
+  while (static_cast<int>(found.size()) < options.grasps) {
+    if (elapsed() >= options.time_limit) {
+      result.status = PlannerStatus::time_limit;
+      break;
+    }
+    result.evaluations += parent.run_batch();
+    const auto batch = parent.hand_out_seeds();
+    if (batch.empty()) continue;
+    std::vector<std::uint64_t> child_seeds(batch.size());
+    for (std::uint64_t& s : child_seeds) s = Rng::derived(options.seed, ++child_index)();
+    std::vector<detail::ChildResult<H>> refined =
+        parallel_map(batch.size(), options.threads, hand_scratch, [&](std::size_t i, HandScratch<H>& scratch) {
+          return children.refine(batch[i].v, child_seeds[i], scratch);
+        });
+    detail::merge_children(refined, space, object.max_radius(), options, parent, found, result);
+  }
+  result.seeds = parent.seeds_collected();
+
+  detail::polish_found(hand, object, space, options, found, result);
   std::stable_sort(found.begin(), found.end(), [](const Grasp& a, const Grasp& b) { return a.epsilon > b.epsilon; });
   result.grasps = std::move(found);
   result.seconds = elapsed();
   return result;
 }
-
 }  // namespace graspdb
