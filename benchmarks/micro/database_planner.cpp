@@ -17,7 +17,7 @@
 #include "allocation_counter.hpp"
 #include "per_call_timing.hpp"
 #include "graspdb/core/random.hpp"
-#include "graspdb/database/object_set.hpp"
+#include "graspdb/dataset/object_set.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/barrett.hpp"
@@ -116,7 +116,7 @@ const std::vector<SourceModel>& big_source() {
     for (std::size_t i = 0; i < out.size(); ++i) {
       SourceModel& m = out[i];
       m.id = static_cast<std::int64_t>(i);
-      m.classes = {"c" + std::to_string(i % 17), "s" + std::to_string(i % 5)};
+      m.label = {"c" + std::to_string(i % 17), "s" + std::to_string(i % 5)};
       m.descriptor.resize(121);
       for (int d = 0; d < 121; ++d) m.descriptor[d] = rng.uniform() / (1.0 + d);
       const double r = rng.uniform(0.03, 0.08);
@@ -137,7 +137,7 @@ void BM_SelectNeighbours(benchmark::State& state) {
   bench::timed(state, bench::allocations, 64, [&](std::size_t i) {
     NeighbourQuery q;
     q.descriptor = source[i * 97].descriptor;
-    q.classes = source[i * 97].classes;
+    q.label = source[i * 97].label;
     q.approximate_radius = source[i * 97].scales[1].approximate_radius;
     benchmark::DoNotOptimize(P{}.select(source, q, 5, excluded, i));
   });

@@ -77,7 +77,7 @@ std::vector<std::int64_t> fill(SqliteStore& store, int models, int grasps, int d
     OriginalModelRecord r;
     r.name = numbered("m", m);
     r.geometry_path = r.name + ".off";
-    r.tags = {numbered("c", m % 20)};
+    r.label = {numbered("c", m % 20)};
     r.approximate_radius = 0.05;
     r.descriptor.assign(121, 0.5);
     const auto id = store.insert_original_model(r);

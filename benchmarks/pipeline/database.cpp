@@ -30,10 +30,8 @@
 #include <vector>
 
 #include "graspdb/database/builder.hpp"
-#include "graspdb/database/cla.hpp"
-#include "graspdb/database/object_set.hpp"
 #include "graspdb/database/sqlite_store.hpp"
-#include "graspdb/geometry/io/off.hpp"
+#include "graspdb/dataset/model_directory.hpp"
 #include "graspdb/precompiled_hands.hpp"
 
 namespace {
@@ -142,10 +140,9 @@ int main(int argc, char** argv) {
   }
   const fs::path dir = keep.empty() ? fs::temp_directory_path() / "graspdb_pipeline_database" : fs::path(keep);
   fs::remove_all(dir);
-  fs::create_directories(dir / "models");
-  const std::vector<ObjectModel> models = generate_object_set(static_cast<std::size_t>(model_count), 1);
-  for (const ObjectModel& m : models) write_off(m.mesh, dir / "models" / model_file_name(m.id));
-  write_cla(object_set_classification(models), dir / "models" / "generated.cla");
+  std::vector<std::uint32_t> ids(static_cast<std::size_t>(model_count));
+  for (std::size_t id = 0; id < ids.size(); ++id) ids[id] = static_cast<std::uint32_t>(id);
+  write_object_set(dir / "models", ids, 1);
   options.models = dir / "models";
 
   std::fprintf(stderr, "pipeline_database: %d models x %zu scales x %zu hands, %d grasps per job, "

@@ -21,8 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "graspdb/database/graspable_size.hpp"
-#include "graspdb/database/object_set.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
+#include "graspdb/dataset/label.hpp"
+#include "graspdb/dataset/object_set.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
@@ -85,14 +86,6 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// The class path "household/mug" as tags, finest first.
-std::vector<std::string> tags(const std::string& path) {
-  std::vector<std::string> out;
-  std::stringstream in(path);
-  for (std::string p; std::getline(in, p, '/');) out.insert(out.begin(), p);
-  return out;
-}
-
 template <HandModel H>
 InMemoryGraspSource build_source(const Hand<H>& hand, const Settings& s, double& seconds, int& grasps) {
   const double c0 = cpu_seconds();
@@ -104,7 +97,7 @@ InMemoryGraspSource build_source(const Hand<H>& hand, const Settings& s, double&
     SourceModel m;
     m.id = om.id;
     m.name = unit.name();
-    m.classes = tags(om.class_path);
+    m.label = om.label;
     m.descriptor = zernike_descriptor(unit);
     m.center_of_mass = unit.center();
     m.principal_axes = principal_axes(om.mesh).rotation;
@@ -126,7 +119,7 @@ InMemoryGraspSource build_source(const Hand<H>& hand, const Settings& s, double&
       }
       source.add_mesh(m.scales[v].scaled_model_id, meshes[v]);
     }
-    std::fprintf(stderr, "\r  built %s (%s)      ", m.name.c_str(), om.class_path.c_str());
+    std::fprintf(stderr, "\r  built %s (%s)      ", m.name.c_str(), format_label(om.label).c_str());
   }
   std::fprintf(stderr, "\n");
   seconds = cpu_seconds() - c0;

@@ -30,13 +30,14 @@
 #include "experiment_report.hpp"
 #include "json.hpp"
 #include "mesh_report.hpp"
-#include "object_set_files.hpp"
 #include "plan_report.hpp"
 #include "stats_report.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/database/builder.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
+#include "graspdb/dataset/label.hpp"
+#include "graspdb/dataset/model_directory.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/hand/registry.hpp"
@@ -177,16 +178,16 @@ DemoSettings parse_demo_arguments(const Words& words) {
 /// Stage 2: the labelled set in OUT/models and the held-out model in OUT/held-out; returns
 /// the held-out model's record.
 ObjectModel write_demo_object_sets(const DemoSettings& settings) {
-  const ObjectSetFiles set =
-      write_object_set(settings.out / "models", demo_model_ids, demo_seed, false);
-  const ObjectSetFiles held =
-      write_object_set(settings.out / "held-out", std::array{held_out_id}, demo_seed, false);
-  const ObjectModel& held_model = held.models.front();
+  const std::vector<ObjectModel> set =
+      write_object_set(settings.out / "models", demo_model_ids, demo_seed);
+  const std::vector<ObjectModel> held =
+      write_object_set(settings.out / "held-out", std::array{held_out_id}, demo_seed);
+  const ObjectModel& held_model = held.front();
   check_build_options(settings.build);
   if (!settings.as_json) {
     std::printf("\n2. labelled object set: %zu models in %s, held out: %s (%s)\n",
-                set.models.size(), (settings.out / "models").string().c_str(),
-                model_file_name(held_model.id).c_str(), held_model.class_path.c_str());
+                set.size(), (settings.out / "models").string().c_str(),
+                model_file_name(held_model.id).c_str(), format_label(held_model.label).c_str());
   }
   return held_model;
 }
@@ -234,7 +235,7 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
   planning.max_results = 15;
   if (!settings.as_json) {
     std::printf("\n4. database planner on the held-out %s (Zernike neighbours, k = %d)\n",
-                held_model.category.c_str(), planning.k);
+                held_model.family.c_str(), planning.k);
   }
   std::fflush(stdout);
   json.key("plans").begin_array();

@@ -1,7 +1,7 @@
 // graspdb generate --out DIR [--count N] [--seed N] [--json]: writes the procedural labelled
-// object set: DIR/m<id>.off per model at graspable size (scale 1.0,
-// metres, centre of mass at the origin), DIR/generated.cla (PSB class file) and
-// DIR/models.csv (category, class, rescale factor and approximate radius at each scale).
+// object set as a models directory (`write_object_set`): DIR/m<id>.off per model at graspable
+// size (scale 1.0, metres, centre of mass at the origin), DIR/generated.cla (PSB class file)
+// and DIR/models.csv (family, label, rescale factor and approximate radius at each scale).
 
 #include <unistd.h>
 
@@ -16,7 +16,9 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
-#include "object_set_files.hpp"
+#include "graspdb/dataset/label.hpp"
+#include "graspdb/dataset/model_directory.hpp"
+#include "graspdb/dataset/object_set.hpp"
 
 namespace graspdb::cli {
 
@@ -31,12 +33,16 @@ int run_generate(const Words& words) {
 
   std::vector<std::uint32_t> ids(count);
   for (std::uint64_t id = 0; id < count; ++id) ids[id] = static_cast<std::uint32_t>(id);
-  const ObjectSetFiles files = write_object_set(out, ids, seed, isatty(fileno(stderr)) != 0);
-  const std::vector<ObjectModel>& models = files.models;
-  const std::filesystem::path& cla = files.classification;
-  const std::filesystem::path& csv = files.manifest;
+  const bool progress = isatty(fileno(stderr)) != 0;
+  const std::vector<ObjectModel> models =
+      write_object_set(out, ids, seed, [progress](std::size_t written, std::size_t total) {
+        if (progress) std::fprintf(stderr, "\rgenerating %zu/%zu", written, total);
+      });
+  if (progress) std::fprintf(stderr, "\n");
+  const std::filesystem::path cla = out / object_set_cla_file;
+  const std::filesystem::path csv = out / object_set_manifest_file;
   std::map<std::string, std::size_t> per_class;
-  for (const ObjectModel& m : models) ++per_class[m.class_path];
+  for (const ObjectModel& m : models) ++per_class[format_label(m.label)];
   if (args.json()) {
     JsonWriter json;
     json.begin_object();
@@ -50,7 +56,7 @@ int run_generate(const Words& words) {
     for (const ObjectModel& m : models) {
       json.begin_object();
       json.field("id", static_cast<std::int64_t>(m.id)).field("file", model_file_name(m.id));
-      json.field("category", m.category).field("class", m.class_path);
+      json.field("category", m.family).field("class", format_label(m.label));
       json.field("rescale", m.rescale).field("approximate_radius", m.approximate_radius);
       json.end_object();
     }

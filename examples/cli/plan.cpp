@@ -3,8 +3,8 @@
 // [--max-grasps N] [--scale S] [--any-size] [--json]: the database-backed planner (planner/
 // database_planner.hpp, Algorithm 1 of the paper) on a mesh, borrowing the grasps the
 // database stores for the mesh's k nearest neighbours. Zernike neighbours come from the
-// mesh's descriptor; class neighbours need the mesh's classes (finest first): --class, or the
-// tags of the database model whose geometry file MESH is; unordered neighbours are random
+// mesh's descriptor; class neighbours need the mesh's label (finest class first): --class, or
+// the label of the database model whose geometry file MESH is; unordered neighbours are random
 // models of a similar size. A MESH that is a model of the database is planned for at its
 // graspable size (its rescale factor, times --scale); any other mesh is taken in metres,
 // times --scale; a mesh far outside what the hand can hold is refused before planning, unless
@@ -26,9 +26,9 @@
 #include "json.hpp"
 #include "object_size.hpp"
 #include "plan_report.hpp"
-#include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/object.hpp"
 #include "graspdb/geometry/transform.hpp"
@@ -94,11 +94,11 @@ int run_plan(const Words& words) {
   NeighbourQuery query;
   query.approximate_radius = object.approximate_radius();
   if (auto c = args.list("--class")) {
-    query.classes = std::move(*c);
+    query.label = std::move(*c);
   } else if (known) {
-    query.classes = known->tags;
+    query.label = known->label;
   }
-  if (policy == "class" && query.classes.empty()) {
+  if (policy == "class" && query.label.empty()) {
     throw Error(path, "--neighbours class",
                 "needs the mesh's class: give --class C, or a MESH that is a model of the database with tags");
   }

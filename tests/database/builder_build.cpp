@@ -99,8 +99,8 @@ TEST_F(SmallBuild, RecordsModelsScaledModelsNeighboursAndSettings) {
   for (const auto& m : models) by_name[m.name] = m;
   ASSERT_TRUE(by_name.count("m2") && by_name.count("m8") && by_name.count("m19"));
   EXPECT_EQ(by_name["m2"].geometry_path, "m2.off");
-  EXPECT_EQ(by_name["m2"].tags, (std::vector<std::string>{"sphere", "primitive"}));
-  EXPECT_EQ(by_name["m8"].tags.front(), "mug");
+  EXPECT_EQ(by_name["m2"].label, (Label{"sphere", "primitive"}));
+  EXPECT_EQ(by_name["m8"].label.front(), "mug");
   for (const auto& m : models) {
     EXPECT_EQ(m.descriptor.size(), zernike_descriptor_size());
     EXPECT_GE(m.approximate_radius, 0.03 - 1e-12);

@@ -1,8 +1,8 @@
-// Specification of what a build covers: the models of a directory (flat and PSB layouts,
-// classes from .cla files, errors naming the file), each model's record (rescale, radius,
-// centre, proper principal axes, descriptor, scaled radii), the job seeds and the shards.
+// Specification of what a build covers: each model's record (rescale, radius, centre, proper
+// principal axes, descriptor, scaled radii, digest; a malformed mesh named), the job seeds and
+// the shards.
 
-#include "graspdb/database/model_set.hpp"
+#include "graspdb/database/prepared_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "graspdb/database/build_jobs.hpp"
-#include "graspdb/database/cla.hpp"
+#include "graspdb/dataset/model_directory.hpp"
 #include "graspdb/geometry/io/off.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
 #include "graspdb/geometry/primitives.hpp"
@@ -39,70 +39,21 @@ std::string expect_error(const auto& f) {
   return {};
 }
 
-TEST(ModelSet, FindsFlatAndPsbLayoutsSortedByNameWithClassesFinestFirst) {
-  TempDir dir("layouts");
-  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m2.off");
-  fs::create_directories(dir.path() / "db" / "0" / "m10");
-  write_off(make_icosphere(0.04, 1), dir.path() / "db" / "0" / "m10" / "m10.off");
-  write_off(make_cylinder(0.03, 0.1, 12), dir.path() / "bunny.off");
-  write_off(make_box(Vec3(0.05, 0.05, 0.05)), dir.path() / "loose.off");  // no class
-  write_text(dir.path() / "notes.txt", "not a mesh");
-  write_cla(classification_from_paths(std::vector<std::pair<std::string, std::string>>{
-                {"2", "primitive/box"}, {"10", "primitive/sphere"}, {"bunny", "animal/rabbit"}}),
-            dir.path() / "test.cla");
-  const std::vector<ModelFile> models = find_models(dir.path());
-  ASSERT_EQ(models.size(), 4u);
-  EXPECT_EQ(models[0].name, "bunny");
-  EXPECT_EQ(models[1].name, "loose");
-  EXPECT_EQ(models[2].name, "m10");
-  EXPECT_EQ(models[3].name, "m2");
-  EXPECT_EQ(models[2].relative_path, "db/0/m10/m10.off");
-  EXPECT_EQ(models[3].relative_path, "m2.off");
-  EXPECT_TRUE(models[2].path.is_absolute());
-  EXPECT_EQ(models[0].tags, (std::vector<std::string>{"rabbit", "animal"}));
-  EXPECT_TRUE(models[1].tags.empty());
-  EXPECT_EQ(models[2].tags, (std::vector<std::string>{"sphere", "primitive"}));
-  EXPECT_EQ(models[3].tags, (std::vector<std::string>{"box", "primitive"}));
-}
-
-TEST(ModelSet, RefusesMissingDirectoriesEmptyDirectoriesAndDuplicateNames) {
-  EXPECT_NE(expect_error([] { find_models("/no/such/models/dir"); }).find("/no/such/models/dir"),
-            std::string::npos);
-  TempDir dir("errors");
-  EXPECT_NE(expect_error([&] { find_models(dir.path()); }).find("no mesh file"), std::string::npos);
-  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
-  fs::create_directories(dir.path() / "sub");
-  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "sub" / "m1.off");
-  EXPECT_NE(expect_error([&] { find_models(dir.path()); }).find("two mesh files define the model 'm1'"),
-            std::string::npos);
-}
-
-TEST(ModelSet, ClaIdWithoutAMeshIsAnErrorNamingTheClaFile) {
-  TempDir dir("cla");
-  write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
-  write_cla(classification_from_paths(std::vector<std::pair<std::string, std::string>>{
-                {"1", "primitive/box"}, {"7", "primitive/box"}}),
-            dir.path() / "set.cla");
-  const std::string message = expect_error([&] { find_models(dir.path()); });
-  EXPECT_NE(message.find("set.cla"), std::string::npos) << message;
-  EXPECT_NE(message.find("model 7"), std::string::npos) << message;
-}
-
-TEST(ModelSet, MalformedMeshIsAnErrorNamingTheFile) {
+TEST(PreparedModel, MalformedMeshIsAnErrorNamingTheFile) {
   TempDir dir("malformed");
   write_text(dir.path() / "m3.off", "OFF\n3 1 0\n0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n");
-  const std::vector<ModelFile> models = find_models(dir.path());
+  const std::vector<ModelFile> models = read_model_directory(dir.path());
   ASSERT_EQ(models.size(), 1u);
   ZernikeScratch scratch;
   const std::string message = expect_error([&] { prepare_model(models[0], database_scales, true, scratch); });
   EXPECT_NE(message.find("m3.off"), std::string::npos) << message;
 }
 
-TEST(ModelSet, PreparedRecordIsAtGraspableSizeWithProperAxesAndLinearScaledRadii) {
+TEST(PreparedModel, PreparedRecordIsAtGraspableSizeWithProperAxesAndLinearScaledRadii) {
   TempDir dir("prepare");
   // A 1 m box: far too large, rescaled down to the 8 cm end of the range.
   write_off(make_box(Vec3(1.0, 0.6, 0.3)), dir.path() / "m0.off");
-  const std::vector<ModelFile> models = find_models(dir.path());
+  const std::vector<ModelFile> models = read_model_directory(dir.path());
   ZernikeScratch scratch;
   const PreparedModel m = prepare_model(models[0], database_scales, true, scratch);
   EXPECT_LT(m.rescale, 1.0);
@@ -124,11 +75,11 @@ TEST(ModelSet, PreparedRecordIsAtGraspableSizeWithProperAxesAndLinearScaledRadii
   EXPECT_EQ(bare.digest, m.digest);
 }
 
-TEST(ModelSet, DigestFollowsTheFileBytes) {
+TEST(PreparedModel, DigestFollowsTheFileBytes) {
   TempDir dir("digest");
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m0.off");
   write_off(make_box(Vec3(0.05, 0.06, 0.071)), dir.path() / "m1.off");
-  const std::vector<ModelFile> models = find_models(dir.path());
+  const std::vector<ModelFile> models = read_model_directory(dir.path());
   ZernikeScratch scratch;
   EXPECT_NE(prepare_model(models[0], database_scales, false, scratch).digest,
             prepare_model(models[1], database_scales, false, scratch).digest);

@@ -13,10 +13,8 @@
 #include <vector>
 
 #include "graspdb/database/builder.hpp"
-#include "graspdb/database/cla.hpp"
-#include "graspdb/database/object_set.hpp"
 #include "graspdb/database/sqlite_store.hpp"
-#include "graspdb/geometry/io/off.hpp"
+#include "graspdb/dataset/model_directory.hpp"
 #include "graspdb/precompiled_hands.hpp"
 #include "support/temp_dir.hpp"
 
@@ -24,16 +22,10 @@ namespace graspdb::test {
 
 namespace fs = std::filesystem;
 
-/// Writes generated models `ids` of the set of seed 1 as `m<id>.off` plus their `.cla` into
-/// `dir`. Ids 2 and 19 are spheres (one class), 8 a mug, 5 a torus.
+/// Writes generated models `ids` of the set of seed 1 into `dir` as a models directory
+/// (`write_object_set`). Ids 2 and 19 are spheres (one class), 8 a mug, 5 a torus.
 inline void write_models(const fs::path& dir, const std::vector<std::uint32_t>& ids) {
-  fs::create_directories(dir);
-  std::vector<ObjectModel> models;
-  for (const std::uint32_t id : ids) {
-    models.push_back(generate_model(id, 1));
-    write_off(models.back().mesh, dir / model_file_name(id));
-  }
-  write_cla(object_set_classification(models), dir / "generated.cla");
+  write_object_set(dir, ids, 1);
 }
 
 /// Build settings for tests: one rubber Barrett, two scales, one grasp per job, a short polish.
@@ -114,7 +106,7 @@ inline Content content_of(const SqliteStore& store) {
       v += ' ';
       v += t;
     };
-    for (const std::string& t : m.tags) field(t);
+    for (const std::string& t : m.label) field(t);
     for (int k = 0; k < 3; ++k) field(scale_text(m.center_of_mass[k]));
     for (int k = 0; k < 9; ++k) field(scale_text(m.principal_axes(k / 3, k % 3)));
     for (double d : m.descriptor) field(scale_text(d));

@@ -30,7 +30,7 @@ TEST(SqliteStore, OriginalModelsRoundTripEveryField) {
     SqliteStore store = SqliteStore::open(dir / "db.sqlite", OpenMode::create);
     for (int i = 0; i < 20; ++i) {
       OriginalModelRecord m = test::random_model(state, test::numbered("m", i), {"mug", "household"});
-      if (i == 3) m.tags.clear();
+      if (i == 3) m.label.clear();
       if (i == 4) m.descriptor.clear();
       m.id = store.insert_original_model(m);
       written.push_back(m);

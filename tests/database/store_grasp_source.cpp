@@ -26,7 +26,7 @@ InMemoryGraspSource in_memory_copy(const SqliteStore& store) {
     SourceModel m;
     m.id = r.id;
     m.name = r.name;
-    m.classes = r.tags;
+    m.label = r.label;
     m.descriptor = Eigen::Map<const Eigen::VectorXd>(r.descriptor.data(), static_cast<Eigen::Index>(r.descriptor.size()));
     m.center_of_mass = r.center_of_mass;
     m.principal_axes = r.principal_axes;
@@ -53,7 +53,7 @@ TEST(StoreGraspSource, AgreesWithAnInMemorySourceOfTheSameRecords) {
     const SourceModel& b = from_memory.models()[i];
     EXPECT_EQ(a.id, b.id);
     EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.classes, b.classes);
+    EXPECT_EQ(a.label, b.label);
     EXPECT_EQ(a.descriptor, b.descriptor);
     EXPECT_EQ(a.center_of_mass, b.center_of_mass);
     EXPECT_EQ(a.principal_axes, b.principal_axes);

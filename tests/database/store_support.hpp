@@ -82,11 +82,11 @@ inline Grasp random_grasp(std::uint64_t& state, const std::string& hand, int con
 }
 
 inline OriginalModelRecord random_model(std::uint64_t& state, const std::string& name,
-                                        std::vector<std::string> tags) {
+                                        Label label) {
   OriginalModelRecord m;
   m.name = name;
   m.geometry_path = "db/0/" + name + "/" + name + ".off";
-  m.tags = std::move(tags);
+  m.label = std::move(label);
   m.rescale = awkward(state, 0.001, 2.0);
   m.approximate_radius = uniform(state, 0.03, 0.08);
   m.center_of_mass = Vec3(awkward(state, -0.1, 0.1), uniform(state, -0.1, 0.1), uniform(state, -0.1, 0.1));
@@ -96,7 +96,7 @@ inline OriginalModelRecord random_model(std::uint64_t& state, const std::string&
 }
 
 
-/// Fills `store` with `models` models (2 tags each), 2 scales each, 2 hands, a source,
+/// Fills `store` with `models` models (labels of 2 classes each), 2 scales each, 2 hands, a source,
 /// `grasps_per_job` grasps per (scaled model, hand) committed as done jobs, neighbours,
 /// alignments and meta values. Deterministic in `seed`.
 inline void fill_store(SqliteStore& store, int models, int grasps_per_job, std::uint64_t seed) {

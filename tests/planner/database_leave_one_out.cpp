@@ -27,7 +27,7 @@ class ThreeModels : public ::testing::Test {
       SourceModel m;
       m.id = id;
       m.name = cls + std::to_string(id);
-      m.classes = {cls, "primitive"};
+      m.label = {cls, "primitive"};
       m.descriptor = Eigen::Vector2d(descriptor, 0);
       m.center_of_mass = unit.center();
       m.principal_axes = principal_axes(mesh).rotation;

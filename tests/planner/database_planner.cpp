@@ -31,12 +31,12 @@ class SmallSource : public ::testing::Test {
     source_ = std::make_unique<InMemoryGraspSource>();
     box_ = std::make_unique<Object>(box_mesh(), "box");
     const auto add = [&](std::int64_t id, const TriMesh& mesh, Eigen::VectorXd descriptor,
-                         std::vector<std::string> classes, std::vector<double> scales) {
+                         Label label, std::vector<double> scales) {
       const Object unit(mesh);
       SourceModel m;
       m.id = id;
       m.name = id == 1 ? "box" : "cylinder";
-      m.classes = std::move(classes);
+      m.label = std::move(label);
       m.descriptor = std::move(descriptor);
       m.center_of_mass = unit.center();
       m.principal_axes = principal_axes(mesh).rotation;
@@ -71,7 +71,7 @@ class SmallSource : public ::testing::Test {
   static NeighbourQuery query_of(const Object& object, Eigen::VectorXd descriptor = Eigen::Vector3d(0, 0, 0)) {
     NeighbourQuery q;
     q.descriptor = std::move(descriptor);
-    q.classes = {"box", "prism"};
+    q.label = {"box", "prism"};
     q.approximate_radius = object.approximate_radius();
     return q;
   }

@@ -70,7 +70,7 @@ TEST(SelectScales, RefusesABadRadius) {
   EXPECT_THROW(select_scales(bad, 0.04), Error);
 }
 
-/// Ten models: ids 1..10; classes alternate mug (odd) / bottle (even), all "container";
+/// Ten models: ids 1..10; labels alternate mug (odd) / bottle (even), all "container";
 /// model 10 is a "tool". Descriptor of model i: (i, 0, 0); radii 0.01 i.
 std::vector<SourceModel> hand_made_models() {
   std::vector<SourceModel> models;
@@ -80,9 +80,9 @@ std::vector<SourceModel> hand_made_models() {
     m.name = std::to_string(i);
     m.name.insert(0, 1, 'm');  // (not "m" + ...: a g++ 12 -Wrestrict false positive)
     if (i == 10) {
-      m.classes = {"tool"};
+      m.label = {"tool"};
     } else {
-      m.classes = {i % 2 ? "mug" : "bottle", "container"};
+      m.label = {i % 2 ? "mug" : "bottle", "container"};
     }
     m.descriptor = Eigen::Vector3d(i, 0, 0);
     m.scales = versions(100 * i, {0.008 * i, 0.01 * i, 0.012 * i});
@@ -125,7 +125,7 @@ TEST(ByZernike, RefusesAQueryWithoutDescriptorOrOfAnotherSize) {
 TEST(ByClass, TakesTheFinestClassFirstThenCoarserClasses) {
   const auto models = hand_made_models();
   NeighbourQuery q;
-  q.classes = {"mug", "container"};
+  q.label = {"mug", "container"};
   const auto n = ByClass{}.select(models, q, 7, {}, 3);
   ASSERT_EQ(n.size(), 7u);
   // The five mugs (odd ids 1..9) at level 0, then two bottles at level 1; never the tool.
@@ -145,7 +145,7 @@ TEST(ByClass, TakesTheFinestClassFirstThenCoarserClasses) {
 TEST(ByClass, FewerThanKWhenTheClassesHoldFewer) {
   const auto models = hand_made_models();
   NeighbourQuery q;
-  q.classes = {"tool"};
+  q.label = {"tool"};
   EXPECT_EQ(ids_of(ByClass{}.select(models, q, 5, {}, 0)), (std::vector<std::int64_t>{10}));
   const std::vector<std::int64_t> excluded{10};
   EXPECT_TRUE(ByClass{}.select(models, q, 5, excluded, 0).empty());
@@ -154,7 +154,7 @@ TEST(ByClass, FewerThanKWhenTheClassesHoldFewer) {
 TEST(ByClass, IsDeterministicBySeedAndTheSeedShufflesWithinAClass) {
   const auto models = hand_made_models();
   NeighbourQuery q;
-  q.classes = {"mug", "container"};
+  q.label = {"mug", "container"};
   const std::vector<std::int64_t> excluded{3};
   const auto a = ByClass{}.select(models, q, 4, excluded, 11);
   EXPECT_EQ(a, ByClass{}.select(models, q, 4, excluded, 11));

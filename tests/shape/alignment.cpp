@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "graspdb/collision/closest_point.hpp"
-#include "graspdb/geometry/box_union.hpp"
+#include "graspdb/dataset/box_union.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/shape/icp.hpp"
 

@@ -17,7 +17,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/database/build_jobs.hpp"
-#include "graspdb/database/graspable_size.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
 
@@ -25,7 +25,7 @@ namespace graspdb {
 
 /// Settings of `build_database`.
 struct BuildOptions {
-  /// The models directory (`database/model_set.hpp`).
+  /// The models directory (`dataset/model_directory.hpp`).
   std::filesystem::path models;
   /// Hand registry names (`hand/registry.hpp`).
   std::vector<std::string> hands{"barrett-metal", "barrett-rubber", "human"};

@@ -5,7 +5,7 @@
 /// form-closure grasps or a time limit). `build_database(options, store, observer)`:
 ///
 /// - First run on an empty store: prepares every model of the directory
-///   (`database/model_set.hpp`) before anything is written, so a malformed model aborts the
+///   (`database/prepared_model.hpp`) before anything is written, so a malformed model aborts the
 ///   build with an error naming its file; then, in ONE transaction, inserts the original
 ///   models (rescale, radius, centre, axes, Zernike descriptor), their scaled versions, the
 ///   hands, the grasp source EIGENGRASPS, the neighbour tables (ZERNIKE: the `neighbours`
@@ -46,20 +46,21 @@
 #include "graspdb/database/build_options.hpp"
 #include "graspdb/database/detail/build_preparation.hpp"
 #include "graspdb/database/detail/build_run.hpp"
-#include "graspdb/database/model_set.hpp"
+#include "graspdb/database/prepared_model.hpp"
 #include "graspdb/database/sqlite_store.hpp"
+#include "graspdb/dataset/model_directory.hpp"
 
 namespace graspdb {
 
 /// Builds or resumes the database in `store` (see the file comment). Throws `Error` for
-/// invalid options, a models directory with a problem (`find_models`, `prepare_model`), a
+/// invalid options, a models directory with a problem (`read_model_directory`, `prepare_model`), a
 /// store built with other settings or from another directory, or a job whose planner fails
 /// (after the running jobs end; the jobs before it in job order are committed, none after).
 inline BuildSummary build_database(const BuildOptions& options, SqliteStore& store,
                                    BuildObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   check_build_options(options);
-  const std::vector<ModelFile> files = find_models(options.models);
+  const std::vector<ModelFile> files = read_model_directory(options.models);
   const std::string root = std::filesystem::absolute(options.models).lexically_normal().string();
   const bool first = detail::check_first_run_or_resume(store, options, root);
   // Descriptors are needed for the neighbour table only, on the first run.

@@ -296,7 +296,8 @@ inline CgdbTextReport export_cgdb_text(const SqliteStore& store, const std::file
     } else if (name == "original_model") {
       for (const OriginalModelRecord& r : store.original_models()) {
         TextLine l;
-        l.integer(r.id).text(r.name, f).text(r.geometry_path, f).text(detail::tags_text(r.tags), f);
+        l.integer(r.id).text(r.name, f).text(r.geometry_path, f);
+        l.text(detail::tags_text(r.label), f);
         l.real(r.rescale, detail::mm_shift).real(r.approximate_radius, detail::mm_shift);
         l.array(std::span<const double>(r.center_of_mass.data(), 3), detail::mm_shift);
         l.array(detail::matrix_rows(r.principal_axes)).array(r.descriptor);
@@ -425,7 +426,7 @@ inline CgdbTextReport import_cgdb_text(const std::filesystem::path& dir, SqliteS
           r.geometry_path = row.text(2);
           const auto tags = detail::parse_tags(fields[3]);
           if (!tags) row.fail(3, "malformed tags '" + row.text(3) + "'");
-          r.tags = *tags;
+          r.label = *tags;
           r.rescale = row.real(4, -detail::mm_shift);
           r.approximate_radius = row.real(5, -detail::mm_shift);
           const auto com = row.array(6, detail::mm_shift, 3);

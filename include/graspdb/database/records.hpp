@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "graspdb/core/types.hpp"
+#include "graspdb/dataset/label.hpp"
 #include "graspdb/planner/grasp.hpp"
 
 namespace graspdb {
@@ -28,8 +29,9 @@ struct OriginalModelRecord {
   std::string name;
   /// The mesh file, relative to the store's `model_root` meta value unless absolute.
   std::string geometry_path;
-  /// The class path, finest first (`{"mug", "household"}`); empty when unlabelled.
-  std::vector<std::string> tags;
+  /// The model's label, finest class first (`{"mug", "household"}`; the CGDB's
+  /// `original_model_tags`); empty when unlabelled.
+  Label label;
   /// File units -> metres at graspable size (`original_model_grasping_rescale`).
   double rescale = 1.0;
   /// Approximate radius of the graspable-size (scale 1.0) mesh, m.

@@ -135,23 +135,23 @@ class SqliteStore {
 
   // ---- inserts (id 0: a new id; a positive id: that id) -----------------------------------
 
-  /// Inserts an original model (and its tags into the tag index). Throws on a duplicate name
+  /// Inserts an original model (and its label into the tag index). Throws on a duplicate name
   /// or id, or a tag that is empty or holds `,{}` or whitespace.
   std::int64_t insert_original_model(const OriginalModelRecord& r) {
     check_name("original model name", r.name);
-    for (const std::string& tag : r.tags) check_tag(tag);
+    for (const std::string& tag : r.label) check_tag(tag);
     detail::SqliteAtomic atomic(*c_);
     detail::SqliteQuery q(*c_, detail::sql::insert_original_model);
-    bind_id(q, r.id).bind(r.name).bind(r.geometry_path).bind(detail::tags_text(r.tags));
+    bind_id(q, r.id).bind(r.name).bind(r.geometry_path).bind(detail::tags_text(r.label));
     q.bind(r.rescale).bind(r.approximate_radius);
     q.bind(detail::brace(std::span<const double>(r.center_of_mass.data(), 3)));
     q.bind(detail::brace(detail::matrix_rows(r.principal_axes)));
     q.bind(detail::brace(r.descriptor));
     q.run();
     const std::int64_t id = sqlite3_last_insert_rowid(c_->db());
-    for (std::size_t i = 0; i < r.tags.size(); ++i) {
+    for (std::size_t i = 0; i < r.label.size(); ++i) {
       detail::SqliteQuery t(*c_, detail::sql::insert_tag);
-      t.bind(id).bind(static_cast<std::int64_t>(i)).bind(r.tags[i]).run();
+      t.bind(id).bind(static_cast<std::int64_t>(i)).bind(r.label[i]).run();
     }
     atomic.commit();
     return id;
@@ -601,7 +601,7 @@ class SqliteStore {
       throw Error(path().string(), "original_model_tags of row " + std::to_string(r.id),
                   "malformed array '" + q.text(3) + "'");
     }
-    r.tags = *tags;
+    r.label = *tags;
     r.rescale = q.real(4);
     r.approximate_radius = q.real(5);
     const auto com = doubles(q, 6, "original_model_center_of_mass", r.id, 3);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `StoreGraspSource`: an `SqliteStore` seen as the database planner's `GraspSource`
-/// (`planner/grasp_source.hpp`). The models (classes, descriptor, centre of mass, principal
+/// (`planner/grasp_source.hpp`). The models (labels, descriptor, centre of mass, principal
 /// axes, scaled versions by radius) are read once at construction; grasps are queried from
 /// the store on each call. Also where a stored model's geometry lives and how its scaled
 /// mesh is rebuilt (`scaled_model_mesh`, the same construction the builder planned on).
@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
-#include "graspdb/database/graspable_size.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/planner/grasp_source.hpp"
 
@@ -61,7 +61,7 @@ class StoreGraspSource {
       SourceModel m;
       m.id = r.id;
       m.name = r.name;
-      m.classes = r.tags;
+      m.label = r.label;
       m.descriptor = Eigen::Map<const Eigen::VectorXd>(r.descriptor.data(),
                                                        static_cast<Eigen::Index>(r.descriptor.size()));
       m.center_of_mass = r.center_of_mass;

@@ -2,7 +2,7 @@
 /// \file
 /// `GraspSource`: what the database-backed planner needs from a grasp database, as a concept,
 /// so the planner layer never includes a store. A source offers its
-/// models as neighbour candidates (`SourceModel`: classes, shape descriptor, principal frame,
+/// models as neighbour candidates (`SourceModel`: label, shape descriptor, principal frame,
 /// scaled versions) and, for a scaled model and a hand, the grasps stored for it. The SQLite
 /// store models it (`database/store_grasp_source.hpp`); so does `InMemoryGraspSource`, for
 /// tests and for users who keep grasps in their own containers.
@@ -17,6 +17,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
+#include "graspdb/dataset/label.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 #include "graspdb/planner/grasp.hpp"
 #include "graspdb/shape/zernike.hpp"
@@ -42,8 +43,8 @@ struct SourceModel {
   std::int64_t id = 0;
   /// A human-readable name (the PSB model number in the CGDB, `m<id>` here).
   std::string name;
-  /// The model's class path, finest first (`{"mug", "container"}`); empty when unlabelled.
-  std::vector<std::string> classes;
+  /// The model's label, finest class first (`{"mug", "container"}`); empty when unlabelled.
+  Label label;
   /// The 3D Zernike descriptor (`shape/zernike.hpp`); empty when not computed.
   ZernikeDescriptor descriptor;
   /// Centre of mass of the solid (m).

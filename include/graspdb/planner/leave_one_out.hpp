@@ -92,7 +92,7 @@ inline const SourceScale* graspable_version(const SourceModel& m) noexcept {
 
 /// Runs the experiment for `hand` over `source` (see the file comment). `progress(i, n, model)`
 /// is called before each held-out model (i from 0). Models without a scaled version are
-/// skipped; a model without classes gets no class neighbours (0 at every rank for "class").
+/// skipped; a model without a label gets no class neighbours (0 at every rank for "class").
 /// Throws `Error` for an empty source or ranks < 1, and what the planners throw.
 template <HandModel H, GraspSourceWithGeometry S, class Progress>
 LeaveOneOutResult leave_one_out(const Hand<H>& hand, const S& source, const LeaveOneOutOptions& options,
@@ -125,7 +125,7 @@ LeaveOneOutResult leave_one_out(const Hand<H>& hand, const S& source, const Leav
     const Object object(source.mesh(version->scaled_model_id), model.name);
     NeighbourQuery query;
     query.descriptor = model.descriptor;
-    query.classes = model.classes;
+    query.label = model.label;
     query.approximate_radius = version->approximate_radius;
     DatabasePlannerOptions planner = options.planner;
     planner.excluded = {model.id};
@@ -156,7 +156,7 @@ LeaveOneOutResult leave_one_out(const Hand<H>& hand, const S& source, const Leav
       };
     };
     run(0, database(ByZernike{}, query.descriptor.size() > 0));
-    run(1, database(ByClass{}, !query.classes.empty()));
+    run(1, database(ByClass{}, !query.label.empty()));
     run(2, database(Unordered{}, true));
     if (methods == 4) {
       run(3, [&] {

@@ -43,8 +43,8 @@ namespace graspdb {
 struct NeighbourQuery {
   /// Its 3D Zernike descriptor (`ByZernike`).
   ZernikeDescriptor descriptor;
-  /// Its class path, finest first (`ByClass`).
-  std::vector<std::string> classes;
+  /// Its label, finest class first (`ByClass`).
+  Label label;
   /// Its approximate radius (m; `Unordered`, and scale selection by the planner).
   double approximate_radius = 0.0;
 };
@@ -120,7 +120,8 @@ struct ByZernike {
   }
 };
 
-/// Models of the query's classes, finest class first, shuffled within a class by the seed.
+/// Models of the classes of the query's label, finest class first, shuffled within a class by
+/// the seed.
 struct ByClass {
   static constexpr std::string_view name = "class";
 
@@ -128,15 +129,15 @@ struct ByClass {
   std::vector<Neighbour> select(std::span<const SourceModel> models, const NeighbourQuery& query,
                                 std::size_t k, std::span<const std::int64_t> excluded,
                                 std::uint64_t seed) const {
-    if (query.classes.empty()) throw Error("class neighbours", "query", "has no class");
+    if (query.label.empty()) throw Error("class neighbours", "query", "has no class");
     const ExcludeIds skip(excluded);
-    const std::size_t levels = query.classes.size();
+    const std::size_t levels = query.label.size();
     std::vector<std::vector<Neighbour>> by_level(levels);
     for (std::size_t i = 0; i < models.size(); ++i) {
       if (skip(models[i].id)) continue;
       for (std::size_t l = 0; l < levels; ++l) {
-        const auto& cls = models[i].classes;
-        if (std::find(cls.begin(), cls.end(), query.classes[l]) != cls.end()) {
+        const Label& label = models[i].label;
+        if (std::find(label.begin(), label.end(), query.label[l]) != label.end()) {
           by_level[l].push_back({i, models[i].id, static_cast<double>(l), 0});
           break;
         }

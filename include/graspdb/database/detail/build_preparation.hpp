@@ -17,7 +17,7 @@
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/database/build_jobs.hpp"
 #include "graspdb/database/build_options.hpp"
-#include "graspdb/database/model_set.hpp"
+#include "graspdb/database/prepared_model.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/shape/shape_index.hpp"
@@ -106,11 +106,11 @@ inline void insert_neighbours(SqliteStore& store, std::span<const PreparedModel>
     }
     store.replace_neighbours(ids[i], zernike, rows);
     rows.clear();
-    if (!models[i].file.tags.empty()) {
-      const std::string& cls = models[i].file.tags.front();
+    if (!models[i].file.label.empty()) {
+      const std::string& cls = models[i].file.label.front();
       const auto other_class = [&](std::int64_t id) {
         const PreparedModel& o = models[row_of.at(id)];
-        return id == ids[i] || o.file.tags.empty() || o.file.tags.front() != cls;
+        return id == ids[i] || o.file.label.empty() || o.file.label.front() != cls;
       };
       for (const ShapeMatch& m : index.k_nearest(models[i].descriptor, static_cast<std::size_t>(k), other_class)) {
         rows.push_back({0, ids[i], m.id, psb, m.distance});
@@ -125,7 +125,7 @@ inline OriginalModelRecord original_model_record(const PreparedModel& m) {
   OriginalModelRecord r;
   r.name = m.file.name;
   r.geometry_path = m.file.relative_path;
-  r.tags = m.file.tags;
+  r.label = m.file.label;
   r.rescale = m.rescale;
   r.approximate_radius = m.approximate_radius;
   r.center_of_mass = m.center_of_mass;

@@ -20,7 +20,7 @@
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/database/build_jobs.hpp"
 #include "graspdb/database/build_options.hpp"
-#include "graspdb/database/model_set.hpp"
+#include "graspdb/database/prepared_model.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"

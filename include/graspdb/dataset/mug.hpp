@@ -15,8 +15,9 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
-#include "graspdb/geometry/detail/ring_grid.hpp"
+#include "graspdb/dataset/detail/ring_grid.hpp"
 #include "graspdb/geometry/primitives.hpp"
+#include "graspdb/geometry/revolution.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
@@ -100,7 +101,7 @@ inline TriMesh make_mug(const MugShape& shape) {
   const double inner = shape.radius - shape.wall;
   // Meridian from the outer bottom's centre (south pole) out, up the outer wall, over the rim,
   // down the inner wall to the inner bottom's centre (north pole). Rows 1..4 are the joints.
-  const std::vector<detail::ProfilePoint> rows{
+  const std::vector<ProfilePoint> rows{
       {shape.radius, 0.0}, {shape.radius, z0},     {shape.radius, z1},   {shape.radius, z2},
       {shape.radius, z3},  {shape.radius, shape.height}, {inner, shape.height}, {inner, shape.base}};
   const auto ring_count = static_cast<std::uint32_t>(rows.size());
@@ -110,7 +111,7 @@ inline TriMesh make_mug(const MugShape& shape) {
   TriMesh mesh;
   mesh.vertices.reserve(ring_count * n + 2 + (tube_rings - 2) * loop);
   mesh.vertices.emplace_back(0.0, 0.0, 0.0);
-  for (const detail::ProfilePoint& p : rows) {
+  for (const ProfilePoint& p : rows) {
     for (std::uint32_t k = 0; k < n; ++k) {
       mesh.vertices.emplace_back(p.radius * std::cos(angle(k)), p.radius * std::sin(angle(k)), p.z);
     }

@@ -1,8 +1,9 @@
 // Specification of the Princeton Shape Benchmark's .cla class files: the PSB's own example
-// parses to its hierarchy, write-read round trips are exact, any whitespace separates tokens,
-// and every malformed file is refused with its name, the line and the reason.
+// parses to its hierarchy and its models' labels, write-read round trips are exact, any
+// whitespace separates tokens, and every malformed file is refused with its name, the line and
+// the reason.
 
-#include "graspdb/database/cla.hpp"
+#include "graspdb/dataset/cla.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ Error parse_error(const std::string& text) {
 }
 
 TEST(Cla, ParsesThePsbExampleIntoItsHierarchy) {
-  const Classification c = parse_cla(psb_example, "example.cla");
+  const ClaFile c = parse_cla(psb_example, "example.cla");
   EXPECT_EQ(c.version, 1);
   ASSERT_EQ(c.classes.size(), 5u);
   EXPECT_EQ(c.model_count(), 17u);
@@ -44,16 +45,16 @@ TEST(Cla, ParsesThePsbExampleIntoItsHierarchy) {
   EXPECT_EQ(c.classes[3].name, "dog");
   EXPECT_EQ(c.classes[3].parent, "quadruped");
   EXPECT_EQ(c.classes[3].models.size(), 7u);
-  EXPECT_EQ(class_path(c, "dog"), "animal/quadruped/dog");
-  EXPECT_EQ(class_path(c, "aircraft"), "aircraft");
-  const auto paths = model_class_paths(c);
-  EXPECT_EQ(paths.size(), 17u);
-  EXPECT_EQ(paths.at("105"), "animal/quadruped/horse");
-  EXPECT_THROW(class_path(c, "cat"), Error);
+  EXPECT_EQ(class_label(c, "dog"), (Label{"dog", "quadruped", "animal"}));
+  EXPECT_EQ(class_label(c, "aircraft"), Label{"aircraft"});
+  const auto labels = model_labels(c);
+  EXPECT_EQ(labels.size(), 17u);
+  EXPECT_EQ(labels.at("105"), (Label{"horse", "quadruped", "animal"}));
+  EXPECT_THROW(class_label(c, "cat"), Error);
 }
 
 TEST(Cla, FormatIsThePsbLayoutAndRoundTripsExactly) {
-  const Classification c = parse_cla(psb_example, "example.cla");
+  const ClaFile c = parse_cla(psb_example, "example.cla");
   const std::string text = format_cla(c);
   EXPECT_EQ(text, std::string(psb_example) + "\n");  // each class followed by a blank line
   EXPECT_EQ(parse_cla(text, "again.cla"), c);
@@ -61,39 +62,49 @@ TEST(Cla, FormatIsThePsbLayoutAndRoundTripsExactly) {
 }
 
 TEST(Cla, AnyWhitespaceSeparatesTokens) {
-  const Classification c = parse_cla(psb_example, "example.cla");
+  const ClaFile c = parse_cla(psb_example, "example.cla");
   const std::string packed =
       "PSB 1 5 17 aircraft 0 4 1119 1121 1123 1125 animal 0 0\tquadruped animal 0\r\n"
       "dog quadruped 7 86 87 88 89 90 91 92   horse quadruped 6\r\n103\r\n104 105 106 107 108";
   EXPECT_EQ(parse_cla(packed, "packed.cla"), c);
 }
 
-TEST(Cla, WriteThenReadGivesTheSameClassification) {
-  const std::vector<std::pair<std::string, std::string>> models{
-      {"0", "household/mug"}, {"1", "tool/hammer"}, {"2", "household/mug"}, {"3", "household/bowl"},
-      {"bunny", "animal/quadruped"}};
-  const Classification c = classification_from_paths(models);
+TEST(Cla, LabelsWrittenThenReadGiveTheSameFileAndLabels) {
+  const std::vector<std::pair<std::string, Label>> models{
+      {"0", {"mug", "household"}}, {"1", {"hammer", "tool"}}, {"2", {"mug", "household"}},
+      {"3", {"bowl", "household"}}, {"bunny", {"quadruped", "animal"}}};
+  const ClaFile c = cla_from_labels(models);
   const test::TempDir dir("cla");
   const auto path = dir / "round_trip.cla";
   write_cla(c, path);
-  const Classification back = read_cla(path);
+  const ClaFile back = read_cla(path);
   EXPECT_EQ(back, c);
   ASSERT_EQ(c.classes.size(), 7u);  // household, mug, tool, hammer, bowl, animal, quadruped
   EXPECT_EQ(c.find("mug")->models, (std::vector<std::string>{"0", "2"}));
   EXPECT_EQ(c.find("bowl")->parent, "household");
-  EXPECT_EQ(model_class_paths(c).at("bunny"), "animal/quadruped");
+  const auto labels = model_labels(back);
+  for (const auto& [model, label] : models) EXPECT_EQ(labels.at(model), label) << model;
 }
 
-TEST(Cla, ClassificationFromPathsRefusesAmbiguousNames) {
-  using Entries = std::vector<std::pair<std::string, std::string>>;
+TEST(Cla, LabelsThatNoClaFileCanHoldAreRefused) {
+  using Entries = std::vector<std::pair<std::string, Label>>;
   // PSB class names are unique in a file, so "mug" cannot sit under two parents.
-  EXPECT_THROW(classification_from_paths(Entries{{"1", "household/mug"}, {"2", "toy/mug"}}), Error);
-  EXPECT_THROW(classification_from_paths(Entries{{"1", "household/mug"}, {"1", "household/bowl"}}),
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"mug", "household"}}, {"2", {"mug", "toy"}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"mug", "household"}}, {"1", {"bowl", "household"}}}),
                Error);
-  EXPECT_THROW(classification_from_paths(Entries{{"1", "household//mug"}}), Error);
-  EXPECT_THROW(classification_from_paths(Entries{{"1", ""}}), Error);
-  EXPECT_THROW(classification_from_paths(Entries{{"1", "has space/mug"}}), Error);
-  EXPECT_THROW(classification_from_paths(Entries{{"with space", "household/mug"}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"mug", "", "household"}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"mug", "has space"}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"mug", "0"}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"1", {"a/b"}}}), Error);
+  EXPECT_THROW(cla_from_labels(Entries{{"with space", {"mug", "household"}}}), Error);
+}
+
+TEST(Cla, AClassNameWithASlashHasNoLabel) {
+  // The format allows it; a label's text could not tell it from two classes.
+  const ClaFile c = parse_cla("PSB 1\n1 1\n\na/b 0 1\n7\n", "slash.cla");
+  EXPECT_THROW(class_label(c, "a/b"), Error);
+  EXPECT_THROW(model_labels(c), Error);
 }
 
 TEST(Cla, MalformedFilesNameTheFileTheLineAndTheReason) {
@@ -139,7 +150,7 @@ TEST(Cla, ReadingAMissingFileNamesIt) {
 }
 
 TEST(Cla, FormatRefusesWhatTheFormatCannotHold) {
-  Classification c;
+  ClaFile c;
   c.classes.push_back({"mug", "household", {"1"}});
   EXPECT_THROW(format_cla(c), Error);  // parent not defined
   c.classes = {{"my mug", "0", {"1"}}};
@@ -155,15 +166,15 @@ TEST(Cla, FormatRefusesWhatTheFormatCannotHold) {
 
 TEST(Cla, BundledRealMeshesAreLabelledAndEveryLabelledFileExists) {
   const std::filesystem::path data = GRASPDB_EXAMPLES_DATA_DIR;
-  const Classification c = read_cla(data / "real.cla");
-  const auto paths = model_class_paths(c);
-  EXPECT_EQ(paths.size(), 14u);  // every bundled mesh but sphere.stl, sphere.off in STL form
-  for (const auto& [model, path] : paths) {
+  const ClaFile c = read_cla(data / "real.cla");
+  const auto labels = model_labels(c);
+  EXPECT_EQ(labels.size(), 14u);  // every bundled mesh but sphere.stl, sphere.off in STL form
+  for (const auto& [model, label] : labels) {
     EXPECT_TRUE(std::filesystem::exists(data / (model + ".off"))) << model;
   }
-  EXPECT_EQ(paths.at("bunny"), "animal/quadruped");
-  EXPECT_EQ(paths.at("pinion_small"), "mechanical_part");
-  EXPECT_EQ(paths.at("cube"), "primitive/box");
+  EXPECT_EQ(labels.at("bunny"), (Label{"quadruped", "animal"}));
+  EXPECT_EQ(labels.at("pinion_small"), Label{"mechanical_part"});
+  EXPECT_EQ(labels.at("cube"), (Label{"box", "primitive"}));
   EXPECT_EQ(format_cla(c), [&] {
     std::ifstream in(data / "real.cla", std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Triangles for meshes laid out as two poles joined by rings of equally many vertices (the
-/// topology of a sphere): superquadrics, bent tubes and the procedural vessels share it.
+/// topology of a sphere): the superquadric, the bent tube and the mug share it.
 
 #include <cstdint>
 

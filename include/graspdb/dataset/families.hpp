@@ -1,56 +1,46 @@
 #pragma once
 /// \file
-/// The labelled object set: procedural models in many categories with random proportions
-/// and variants, standing in for the Princeton Shape Benchmark (which cannot be installed
-/// here) so that class, Zernike and unordered neighbours can be compared as in the paper.
-/// Each category has a PSB-style class path (`household/mug`); every generated mesh is
-/// closed, manifold, consistently wound outward and free of self-intersection. Models come
-/// at graspable size (`graspable_size.hpp`) with their rescale factor recorded, centred on
-/// their centre of mass, and are named by integer ids as the PSB's (`m<id>.off`).
-///
-/// Deterministic: a model depends only on the seed and its id (its generator is
-/// `Rng::derived(seed, id)`), so the first n models of a set are the same whatever the count,
-/// on every platform whose libm gives the same sin, cos and pow.
+/// The procedural families of the labelled object set: boxes, cylinders, spheres,
+/// ellipsoids, cones, tori, capsules, superquadrics, mugs, glasses, bowls, bottles, hammers,
+/// T-handles, screwdrivers, bananas and pears, each drawing random proportions and variants
+/// from an `Rng`, in metres and in its natural frame. Every mesh is closed, manifold,
+/// consistently wound outward and free of self-intersection. Each family labels its models
+/// with a PSB-style label (`household/mug`, `dataset/label.hpp`).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
-#include <span>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/random.hpp"
-#include "graspdb/database/cla.hpp"
-#include "graspdb/database/graspable_size.hpp"
+#include "graspdb/dataset/bent_tube.hpp"
+#include "graspdb/dataset/box_union.hpp"
+#include "graspdb/dataset/mug.hpp"
+#include "graspdb/dataset/superquadric.hpp"
 #include "graspdb/geometry/aabb.hpp"
-#include "graspdb/geometry/bent_tube.hpp"
-#include "graspdb/geometry/box_union.hpp"
-#include "graspdb/geometry/mass_properties.hpp"
-#include "graspdb/geometry/mug.hpp"
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/geometry/revolution.hpp"
-#include "graspdb/geometry/superquadric.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
 
-/// One category of the object set.
-struct ObjectCategory {
+/// One procedural family of the object set.
+struct ObjectFamily {
   /// Short name, unique: "mug".
   std::string_view name;
-  /// PSB-style class path, parents first: "household/mug".
-  std::string_view class_path;
-  /// What the generator makes and how it varies.
+  /// The label of the family's models, as text: "household/mug".
+  std::string_view label;
+  /// What the family makes and how it varies.
   std::string_view description;
-  /// Draws one model of the category at its natural size (m), in its natural frame.
+  /// Draws one model of the family at its natural size (m), in its natural frame.
   TriMesh (*generate)(Rng&);
 };
 
-namespace detail::objects {
+namespace detail::families {
 
 inline constexpr int round_segments = 48;
 
@@ -310,114 +300,51 @@ inline TriMesh pear(Rng& rng) {
   return make_solid_of_revolution(profile, round_segments);
 }
 
-}  // namespace detail::objects
+}  // namespace detail::families
 
-/// The categories of the object set, in a fixed order (a model's category is its id modulo
-/// the number of categories).
-inline constexpr std::array<ObjectCategory, 17> object_categories{{
-    {"box", "primitive/box", "cube, brick, book-like slab or stick", detail::objects::box},
-    {"cylinder", "primitive/cylinder", "can, puck or rod", detail::objects::cylinder},
-    {"sphere", "primitive/sphere", "ball of radius 3 to 7.5 cm", detail::objects::sphere},
-    {"ellipsoid", "primitive/ellipsoid", "prolate, oblate or triaxial", detail::objects::ellipsoid},
-    {"cone", "primitive/cone", "cone or frustum", detail::objects::cone},
-    {"torus", "primitive/torus", "thin ring to fat doughnut", detail::objects::torus},
-    {"capsule", "primitive/capsule", "short to long pill", detail::objects::capsule},
+/// The families of the object set, in a fixed order (a model's family is its id modulo the
+/// number of families).
+inline constexpr std::array<ObjectFamily, 17> object_families{{
+    {"box", "primitive/box", "cube, brick, book-like slab or stick", detail::families::box},
+    {"cylinder", "primitive/cylinder", "can, puck or rod", detail::families::cylinder},
+    {"sphere", "primitive/sphere", "ball of radius 3 to 7.5 cm", detail::families::sphere},
+    {"ellipsoid", "primitive/ellipsoid", "prolate, oblate or triaxial", detail::families::ellipsoid},
+    {"cone", "primitive/cone", "cone or frustum", detail::families::cone},
+    {"torus", "primitive/torus", "thin ring to fat doughnut", detail::families::torus},
+    {"capsule", "primitive/capsule", "short to long pill", detail::families::capsule},
     {"superquadric", "blob/superquadric", "superellipsoid, rounded box to pinched star",
-     detail::objects::superquadric},
+     detail::families::superquadric},
     {"mug", "household/mug", "cup with a wall, a bottom and a handle joined to it (genus 1)",
-     detail::objects::mug},
-    {"glass", "household/glass", "tumbler with a tapered wall", detail::objects::glass},
+     detail::families::mug},
+    {"glass", "household/glass", "tumbler with a tapered wall", detail::families::glass},
     {"bowl", "household/bowl", "spherical-cap bowl with a wall and a flat foot",
-     detail::objects::bowl},
-    {"bottle", "household/bottle", "solid wine bottle, soda bottle or jar", detail::objects::bottle},
+     detail::families::bowl},
+    {"bottle", "household/bottle", "solid wine bottle, soda bottle or jar", detail::families::bottle},
     {"hammer", "tool/hammer", "square handle with a head on top, centred or offset",
-     detail::objects::hammer},
-    {"t_handle", "tool/t_handle", "thin shaft under a crossbar", detail::objects::t_handle},
+     detail::families::hammer},
+    {"t_handle", "tool/t_handle", "thin shaft under a crossbar", detail::families::t_handle},
     {"screwdriver", "tool/screwdriver", "rounded grip, ferrule, thin shaft, flat tip",
-     detail::objects::screwdriver},
-    {"banana", "food/banana", "bent tube with rounded tips", detail::objects::banana},
-    {"pear", "food/pear", "tapered body of revolution with a waist", detail::objects::pear},
+     detail::families::screwdriver},
+    {"banana", "food/banana", "bent tube with rounded tips", detail::families::banana},
+    {"pear", "food/pear", "tapered body of revolution with a waist", detail::families::pear},
 }};
 
-/// The category called `name`. Throws `Error` naming the known categories otherwise.
-inline const ObjectCategory& object_category(std::string_view name) {
-  for (const ObjectCategory& c : object_categories) {
-    if (c.name == name) return c;
+/// The family called `name`. Throws `Error` naming the known families otherwise.
+inline const ObjectFamily& object_family(std::string_view name) {
+  for (const ObjectFamily& f : object_families) {
+    if (f.name == name) return f;
   }
   std::string known;
-  for (const ObjectCategory& c : object_categories) known += (known.empty() ? "" : ", ") + std::string(c.name);
-  throw Error("object category", std::string(name), "unknown; known: " + known);
+  for (const ObjectFamily& f : object_families) known += (known.empty() ? "" : ", ") + std::string(f.name);
+  throw Error("object family", std::string(name), "unknown; known: " + known);
 }
 
-/// One model of `category` at its natural size and in its natural frame (m), drawn from `rng`.
-inline TriMesh generate_object(const ObjectCategory& category, Rng& rng) {
-  return category.generate(rng);
-}
+/// One model of `family` at its natural size and in its natural frame (m), drawn from `rng`.
+inline TriMesh generate_object(const ObjectFamily& family, Rng& rng) { return family.generate(rng); }
 
-/// One model of the category called `name`; throws as `object_category`.
+/// One model of the family called `name`; throws as `object_family`.
 inline TriMesh generate_object(std::string_view name, Rng& rng) {
-  return generate_object(object_category(name), rng);
-}
-
-/// A model of the object set.
-struct ObjectModel {
-  /// Integer id, as the PSB's: the model's file is `m<id>.off`, its line in the `.cla` `<id>`.
-  std::uint32_t id = 0;
-  /// Category name ("mug").
-  std::string category;
-  /// Class path ("household/mug").
-  std::string class_path;
-  /// The mesh at graspable size (scale 1.0), centre of mass at the origin (m).
-  TriMesh mesh;
-  /// The factor that took the generated mesh to graspable size (1 when it already was).
-  double rescale = 1.0;
-  /// Approximate radius of `mesh` (m).
-  double approximate_radius = 0.0;
-};
-
-/// The file name of model `id`: "m<id>.off".
-inline std::string model_file_name(std::uint32_t id) { return "m" + std::to_string(id) + ".off"; }
-
-/// Model `id` of the set of `seed`: category `object_categories[id % 17]`, drawn from
-/// `Rng::derived(seed, id)`, rescaled into `range` about its centre of mass and moved so that
-/// the centre of mass is the origin.
-inline ObjectModel generate_model(std::uint32_t id, std::uint64_t seed,
-                                  const GraspableRange& range = {}) {
-  const ObjectCategory& category = object_categories[id % object_categories.size()];
-  Rng rng = Rng::derived(seed, id);
-  TriMesh mesh = generate_object(category, rng);
-  const MassProperties natural = mass_properties(mesh);
-  ObjectModel model;
-  model.id = id;
-  model.category = category.name;
-  model.class_path = category.class_path;
-  model.rescale = graspable_rescale_factor(natural.approximate_radius, range);
-  for (Vec3& v : mesh.vertices) v = model.rescale * (v - natural.center_of_mass);
-  model.approximate_radius = mass_properties(mesh).approximate_radius;
-  model.mesh = std::move(mesh);
-  return model;
-}
-
-/// Models 0 .. count - 1 of the set of `seed` (see `generate_model`): the categories in turn,
-/// so every category gets count / 17 or one more.
-inline std::vector<ObjectModel> generate_object_set(std::size_t count, std::uint64_t seed,
-                                                    const GraspableRange& range = {}) {
-  if (count > UINT32_MAX) throw Error("object set", "count", "must be below 2^32");
-  std::vector<ObjectModel> models;
-  models.reserve(count);
-  for (std::size_t id = 0; id < count; ++id) {
-    models.push_back(generate_model(static_cast<std::uint32_t>(id), seed, range));
-  }
-  return models;
-}
-
-/// The `.cla` classification of `models`: their class paths' segments as classes, each model
-/// listed by its integer id in its leaf class.
-inline Classification object_set_classification(std::span<const ObjectModel> models) {
-  std::vector<std::pair<std::string, std::string>> entries;
-  entries.reserve(models.size());
-  for (const ObjectModel& m : models) entries.emplace_back(std::to_string(m.id), m.class_path);
-  return classification_from_paths(entries);
+  return generate_object(object_family(name), rng);
 }
 
 }  // namespace graspdb

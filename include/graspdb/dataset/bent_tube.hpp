@@ -11,7 +11,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
-#include "graspdb/geometry/detail/ring_grid.hpp"
+#include "graspdb/dataset/detail/ring_grid.hpp"
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 

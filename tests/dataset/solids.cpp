@@ -1,7 +1,7 @@
-// Specification of the procedural solids beyond the basic primitives: ellipsoids,
-// superquadrics, solids of revolution (vessels with walls), bent tubes, unions of boxes and
-// the mug with its handle joined to the wall. Each is watertight with the expected genus, free
-// of self-intersection, and its volume matches an analytic value; bad parameters are refused.
+// Specification of the procedural solids of the object set's families: ellipsoids,
+// superquadrics, bent tubes, unions of boxes and the mug with its handle joined to the wall.
+// Each is watertight with the expected genus, free of self-intersection, and its volume
+// matches an analytic value; bad parameters are refused.
 
 #include <gtest/gtest.h>
 
@@ -10,47 +10,19 @@
 #include <numbers>
 #include <vector>
 
-#include "graspdb/geometry/bent_tube.hpp"
-#include "graspdb/geometry/box_union.hpp"
+#include "graspdb/dataset/bent_tube.hpp"
+#include "graspdb/dataset/box_union.hpp"
+#include "graspdb/dataset/mug.hpp"
+#include "graspdb/dataset/superquadric.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
-#include "graspdb/geometry/mug.hpp"
-#include "graspdb/geometry/revolution.hpp"
-#include "graspdb/geometry/superquadric.hpp"
 #include "graspdb/geometry/topology.hpp"
-#include "self_intersection.hpp"
+#include "support/solid_checks.hpp"
 
 namespace graspdb {
 namespace {
 
-// Watertight, one piece, Euler characteristic `chi`, no degenerate triangle, positive volume,
-// no self-intersection.
-void expect_solid(const TriMesh& mesh, long chi) {
-  const MassProperties p = mass_properties(mesh);
-  EXPECT_TRUE(p.watertight);
-  EXPECT_TRUE(p.has_volume);
-  EXPECT_FALSE(p.inverted);
-  EXPECT_EQ(p.topology.components, 1u);
-  EXPECT_EQ(p.topology.euler_characteristic, chi);
-  EXPECT_EQ(p.topology.degenerate_triangles, 0u);
-  EXPECT_EQ(testing::self_intersections(mesh), 0u);
-}
-
-// Volume of the prism over a regular n-gon inscribed in a circle of radius r: the revolved
-// rectangle of that radius and height h.
-double polygon_prism_volume(double r, double h, int n) {
-  return 0.5 * n * r * r * std::sin(2.0 * std::numbers::pi / n) * h;
-}
-
-TEST(SelfIntersectionCheck, FindsTwoInterpenetratingShells) {
-  // The check the other tests rely on: two cubes pushed halfway into each other as one mesh.
-  TriMesh mesh = make_box(Vec3(1, 1, 1));
-  const TriMesh other = make_box(Vec3(1, 1, 1));
-  const auto offset = static_cast<std::uint32_t>(mesh.vertices.size());
-  for (const Vec3& v : other.vertices) mesh.vertices.push_back(v + Vec3(0.5, 0.3, 0.2));
-  for (Triangle t : other.triangles) mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  EXPECT_GT(testing::self_intersections(mesh), 0u);
-  EXPECT_EQ(testing::self_intersections(make_box(Vec3(1, 1, 1))), 0u);
-}
+using testing::expect_solid;
+using testing::polygon_prism_volume;
 
 TEST(Ellipsoid, VerticesLieOnTheEllipsoidAndVolumeConverges) {
   const Vec3 axes(0.05, 0.03, 0.02);
@@ -100,52 +72,6 @@ TEST(Superquadric, RefusesBadParameters) {
   EXPECT_THROW(make_superquadric(Vec3(1, 1, 1), 1, 1, 2, 8), Error);
   EXPECT_THROW(make_superquadric(Vec3(1, 1, 1), 1, 1, 8, 1), Error);
   EXPECT_THROW(make_ellipsoid(Vec3(1, -1, 1), 2), Error);
-}
-
-TEST(SolidOfRevolution, RevolvedRectangleIsTheCylinder) {
-  const std::array<ProfilePoint, 4> profile{{{0, -0.5}, {0.3, -0.5}, {0.3, 0.5}, {0, 0.5}}};
-  const TriMesh revolved = make_solid_of_revolution(profile, 24);
-  const TriMesh cylinder = make_cylinder(0.3, 1.0, 24);
-  ASSERT_EQ(revolved.vertices.size(), cylinder.vertices.size());
-  for (std::size_t i = 0; i < revolved.vertices.size(); ++i) {
-    EXPECT_EQ(revolved.vertices[i], cylinder.vertices[i]);
-  }
-  EXPECT_EQ(revolved.triangles, cylinder.triangles);
-}
-
-TEST(SolidOfRevolution, CupVolumeIsOuterMinusInnerPrismAndEitherDirectionWorks) {
-  // Cup: outer radius 4 cm, height 9 cm, wall 4 mm, bottom 6 mm.
-  const std::vector<ProfilePoint> cup{{0, 0},       {0.04, 0},      {0.04, 0.09},
-                                      {0.036, 0.09}, {0.036, 0.006}, {0, 0.006}};
-  const int n = 40;
-  const double exact =
-      polygon_prism_volume(0.04, 0.09, n) - polygon_prism_volume(0.036, 0.084, n);
-  const TriMesh mesh = make_solid_of_revolution(cup, n);
-  expect_solid(mesh, 2);
-  EXPECT_NEAR(mass_properties(mesh).volume, exact, 1e-15);
-  const std::vector<ProfilePoint> reversed(cup.rbegin(), cup.rend());
-  const TriMesh flipped = make_solid_of_revolution(reversed, n);
-  expect_solid(flipped, 2);
-  EXPECT_NEAR(mass_properties(flipped).volume, exact, 1e-15);
-}
-
-TEST(SolidOfRevolution, RefusesProfilesThatAreNotSimpleOrNotClosedOnTheAxis) {
-  const auto refuses = [](std::vector<ProfilePoint> profile, const char* location) {
-    try {
-      make_solid_of_revolution(profile, 16);
-      ADD_FAILURE() << "accepted " << location;
-    } catch (const Error& e) {
-      EXPECT_NE(e.location().find(location), std::string::npos) << e.what();
-    }
-  };
-  refuses({{0.1, 0}, {1, 0}, {0, 1}}, "profile point 0");          // first point off the axis
-  refuses({{0, 0}, {1, 0}, {0, 0}, {0, 1}}, "profile point 2");   // interior point on the axis
-  refuses({{0, 0}, {1, 0}, {1, 1}, {2, 0.5}, {0.5, 0.5}, {0, 2}}, "profile segments");  // crossing
-  refuses({{0, 0}, {1, 0}, {1, 0}, {0, 1}}, "profile point 2");   // repeated point
-  refuses({{0, 0}, {1, 0}, {2, 0}, {1.5, 0}, {0, 1}}, "profile point 2");  // doubles back
-  refuses({{0, 0}, {1, 1}, {0, 0}}, "profile");                    // poles coincide
-  EXPECT_THROW(make_solid_of_revolution(std::vector<ProfilePoint>{{0, 0}, {0, 1}}, 16), Error);
-  EXPECT_THROW(make_solid_of_revolution(std::vector<ProfilePoint>{{0, 0}, {1, 0}, {0, 1}}, 2), Error);
 }
 
 TEST(BentTube, VolumeFollowsPappusAndTheTubeNeverCrossesItself) {

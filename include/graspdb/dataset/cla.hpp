@@ -17,8 +17,9 @@
 /// meshes are named by their file stem (`bunny` for `bunny.off`) and the generated set by
 /// integers (`m<id>.off`, as the PSB). A model may be listed in one class only.
 ///
-/// Class paths: graspdb names a class by its chain of ancestors, `household/mug` for the
-/// class `mug` whose parent is `household` (the PSB's own "full name" joins with `___`).
+/// Labels: a model's label (`dataset/label.hpp`) is its class and the class's ancestors,
+/// `{"mug", "household"}` for a model of the class `mug` whose parent is `household` (the
+/// PSB's own "full name" joins them root first with `___`).
 
 #include <charconv>
 #include <cstddef>
@@ -33,6 +34,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
+#include "graspdb/dataset/label.hpp"
 
 namespace graspdb {
 
@@ -49,7 +51,7 @@ struct ClaClass {
 };
 
 /// The contents of a `.cla` file: its format version (1) and its classes, parents first.
-struct Classification {
+struct ClaFile {
   int version = 1;
   std::vector<ClaClass> classes;
 
@@ -68,7 +70,7 @@ struct Classification {
     return nullptr;
   }
 
-  friend bool operator==(const Classification&, const Classification&) = default;
+  friend bool operator==(const ClaFile&, const ClaFile&) = default;
 };
 
 namespace detail {
@@ -98,19 +100,9 @@ inline std::vector<ClaToken> cla_tokens(std::string_view text) {
   return tokens;
 }
 
-inline bool cla_token_ok(std::string_view token) {
-  if (token.empty()) return false;
-  for (char c : token) {
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v' || c == '\0') {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// Checks the rules of the format on `c` (names, parents before children, unique names and
 /// model ids) and throws `Error(input, location, reason)` on the first violation.
-inline void check_classification(const Classification& c, const std::string& input) {
+inline void check_cla_file(const ClaFile& c, const std::string& input) {
   if (c.version != 1) {
     throw Error(input, "", "unsupported .cla version " + std::to_string(c.version));
   }
@@ -119,7 +111,7 @@ inline void check_classification(const Classification& c, const std::string& inp
   for (std::size_t i = 0; i < c.classes.size(); ++i) {
     const ClaClass& k = c.classes[i];
     const std::string where = "class " + std::to_string(i);
-    if (!cla_token_ok(k.name) || k.name == "0") {
+    if (!is_plain_token(k.name) || k.name == "0") {
       throw Error(input, where, "class name '" + k.name + "' is empty, has whitespace or is 0");
     }
     if (!classes.emplace(k.name, i).second) {
@@ -131,7 +123,7 @@ inline void check_classification(const Classification& c, const std::string& inp
     }
     if (k.parent == k.name) throw Error(input, where, "class '" + k.name + "' is its own parent");
     for (const std::string& model : k.models) {
-      if (!cla_token_ok(model)) {
+      if (!is_plain_token(model)) {
         throw Error(input, where, "model id '" + model + "' is empty or has whitespace");
       }
       const auto [it, fresh] = model_class.emplace(model, k.name);
@@ -155,7 +147,7 @@ inline bool parse_count(std::string_view token, std::size_t& value) {
 /// fewer classes or model ids than the counts announce, anything after the last class, a
 /// parent not defined before its child, a repeated class name or a model listed twice, and
 /// `numModels` different from the ids listed.
-inline Classification parse_cla(std::string_view text, const std::string& input_name) {
+inline ClaFile parse_cla(std::string_view text, const std::string& input_name) {
   const std::vector<detail::ClaToken> tokens = detail::cla_tokens(text);
   std::size_t at = 0;
   std::size_t last_line = 1;
@@ -188,7 +180,7 @@ inline Classification parse_cla(std::string_view text, const std::string& input_
     throw Error(input_name, line_of(version_line),
                 "unsupported .cla version " + std::to_string(version) + " (only 1 is defined)");
   }
-  Classification result;
+  ClaFile result;
   const auto [class_count, classes_line] = count("the number of classes");
   const auto [model_count, models_line] = count("the number of models");
   // Every class takes at least three tokens and every model one: refuse counts the text
@@ -255,20 +247,20 @@ inline Classification parse_cla(std::string_view text, const std::string& input_
 }
 
 /// Reads the `.cla` file at `path`; errors name the path.
-inline Classification read_cla(const std::filesystem::path& path) {
+inline ClaFile read_cla(const std::filesystem::path& path) {
   const std::vector<char> bytes = read_file_bytes(path);
   return parse_cla(std::string_view(bytes.data(), bytes.size()), path.string());
 }
 
-/// The `.cla` text of `classification`, laid out as the PSB's files: header, counts, a blank
-/// line, then each class line and its model ids one per line, each class followed by a blank
-/// line. `parse_cla` of it gives `classification` back. Throws `Error` if it breaks a rule of
+/// The `.cla` text of `cla`, laid out as the PSB's files: header, counts, a blank line, then
+/// each class line and its model ids one per line, each class followed by a blank line.
+/// `parse_cla` of it gives `cla` back. Throws `Error` if it breaks a rule of
 /// the format (see `parse_cla`; also empty names or ids and names with whitespace).
-inline std::string format_cla(const Classification& classification) {
-  detail::check_classification(classification, "format_cla");
-  std::string out = "PSB 1\n" + std::to_string(classification.classes.size()) + ' ' +
-                    std::to_string(classification.model_count()) + "\n\n";
-  for (const ClaClass& k : classification.classes) {
+inline std::string format_cla(const ClaFile& cla) {
+  detail::check_cla_file(cla, "format_cla");
+  std::string out = "PSB 1\n" + std::to_string(cla.classes.size()) + ' ' +
+                    std::to_string(cla.model_count()) + "\n\n";
+  for (const ClaClass& k : cla.classes) {
     out += k.name + ' ' + k.parent + ' ' + std::to_string(k.models.size()) + '\n';
     for (const std::string& model : k.models) out += model + '\n';
     out += '\n';
@@ -276,73 +268,72 @@ inline std::string format_cla(const Classification& classification) {
   return out;
 }
 
-/// Writes `format_cla(classification)` to `path`; errors name the path.
-inline void write_cla(const Classification& classification, const std::filesystem::path& path) {
-  detail::check_classification(classification, path.string());
-  write_file_bytes(path, format_cla(classification));
+/// Writes `format_cla(cla)` to `path`; errors name the path.
+inline void write_cla(const ClaFile& cla, const std::filesystem::path& path) {
+  detail::check_cla_file(cla, path.string());
+  write_file_bytes(path, format_cla(cla));
 }
 
-/// The path of class `name` from the root, its ancestors' names joined by '/'
-/// (`household/mug`). Throws `Error` if no class is called `name`.
-inline std::string class_path(const Classification& classification, std::string_view name) {
-  std::string path;
-  std::size_t guard = 0;
-  for (const ClaClass* k = classification.find(name); k != nullptr;
-       k = k->parent == "0" ? nullptr : classification.find(k->parent)) {
-    path = path.empty() ? k->name : k->name + '/' + path;
-    if (++guard > classification.classes.size()) {
-      throw Error("class_path", std::string(name), "the class's ancestors form a cycle");
+/// The label of class `name`: the class, then its ancestors up to the root
+/// (`{"dog", "quadruped", "animal"}`). Throws `Error` if no class is called `name`, if the
+/// ancestors form a cycle, or if a class name has a '/' (which a label's text cannot hold).
+inline Label class_label(const ClaFile& cla, std::string_view name) {
+  Label label;
+  for (const ClaClass* k = cla.find(name); k != nullptr;
+       k = k->parent == "0" ? nullptr : cla.find(k->parent)) {
+    if (!valid_class_name(k->name)) {
+      throw Error("class_label", k->name, "a class name with '/' cannot be part of a label");
+    }
+    label.push_back(k->name);
+    if (label.size() > cla.classes.size()) {
+      throw Error("class_label", std::string(name), "the class's ancestors form a cycle");
     }
   }
-  if (path.empty()) throw Error("class_path", std::string(name), "no such class");
-  return path;
+  if (label.empty()) throw Error("class_label", std::string(name), "no such class");
+  return label;
 }
 
-/// Every listed model id with the path of its class (`{"m12", "household/mug"}`), sorted by id.
-inline std::map<std::string, std::string> model_class_paths(const Classification& classification) {
-  std::map<std::string, std::string> result;
-  for (const ClaClass& k : classification.classes) {
-    const std::string path = class_path(classification, k.name);
-    for (const std::string& model : k.models) result.emplace(model, path);
+/// Every listed model id with its label (`{"12", {"mug", "household"}}`), sorted by id.
+inline std::map<std::string, Label> model_labels(const ClaFile& cla) {
+  std::map<std::string, Label> result;
+  for (const ClaClass& k : cla.classes) {
+    const Label label = class_label(cla, k.name);
+    for (const std::string& model : k.models) result.emplace(model, label);
   }
   return result;
 }
 
-/// A classification from (model id, class path) pairs: every path segment becomes a class
-/// whose parent is the segment before it ("0" for the first), classes in order of first
-/// appearance (so parents come first), each model in the class its path ends in. Throws
-/// `Error` for an empty path or segment, a segment name used under two different parents
-/// (PSB class names are unique in a file), or a model id given twice.
-inline Classification classification_from_paths(
-    std::span<const std::pair<std::string, std::string>> models) {
-  Classification result;
+/// The `.cla` contents that give each model id its label: every class of a label becomes a
+/// class whose parent is the next coarser one ("0" for the coarsest), classes in order of
+/// first appearance (so parents come first), each model listed in its label's finest class.
+/// Throws `Error` for an empty label or class name, a name `valid_class_name` refuses, a
+/// class name under two different parents (PSB class names are unique in a file), or a model
+/// id given twice.
+inline ClaFile cla_from_labels(std::span<const std::pair<std::string, Label>> models) {
+  ClaFile result;
   std::unordered_map<std::string, std::size_t> index;
-  for (const auto& [model, path] : models) {
+  for (const auto& [model, label] : models) {
+    if (label.empty()) throw Error("cla_from_labels", model, "the label is empty");
     std::string parent = "0";
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t slash = path.find('/', start);
-      const std::string segment = path.substr(start, slash == std::string::npos ? slash : slash - start);
-      if (segment.empty() || !detail::cla_token_ok(segment) || segment == "0") {
-        throw Error("classification_from_paths", model,
-                    "class path '" + path + "' has an empty, blank or 0 segment");
+    for (auto name = label.rbegin(); name != label.rend(); ++name) {
+      if (!valid_class_name(*name)) {
+        throw Error("cla_from_labels", model,
+                    "label '" + format_label(label) + "' has an empty, blank or 0 class name");
       }
-      const auto found = index.find(segment);
+      const auto found = index.find(*name);
       if (found == index.end()) {
-        index.emplace(segment, result.classes.size());
-        result.classes.push_back({segment, parent, {}});
+        index.emplace(*name, result.classes.size());
+        result.classes.push_back({*name, parent, {}});
       } else if (result.classes[found->second].parent != parent) {
-        throw Error("classification_from_paths", model,
-                    "class '" + segment + "' appears under two parents ('" +
+        throw Error("cla_from_labels", model,
+                    "class '" + *name + "' appears under two parents ('" +
                         result.classes[found->second].parent + "' and '" + parent + "')");
       }
-      parent = segment;
-      if (slash == std::string::npos) break;
-      start = slash + 1;
+      parent = *name;
     }
     result.classes[index.at(parent)].models.push_back(model);
   }
-  detail::check_classification(result, "classification_from_paths");
+  detail::check_cla_file(result, "cla_from_labels");
   return result;
 }
 
