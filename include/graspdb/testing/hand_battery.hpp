@@ -98,8 +98,9 @@ double link_gap(const Hand<H>& hand, const typename Hand<H>::LinkPoses& poses, i
     const PlacedShape& sa = hand.shapes()[static_cast<std::size_t>(a)];
     for (int b = first_m; b < last_m; ++b) {
       const PlacedShape& sb = hand.shapes()[static_cast<std::size_t>(b)];
-      gap = std::min(gap, shape_gap(sa.shape, poses[static_cast<std::size_t>(k)] * sa.offset, sb.shape,
-                                    poses[static_cast<std::size_t>(m)] * sb.offset));
+      const Pose pose_a = poses[static_cast<std::size_t>(k)] * sa.offset;
+      const Pose pose_b = poses[static_cast<std::size_t>(m)] * sb.offset;
+      gap = std::min(gap, shape_gap(sa.shape, pose_a, sb.shape, pose_b));
     }
   }
   return gap;
@@ -203,7 +204,9 @@ template <HandModel H>
 std::vector<SphereStart<H>> sphere_starts(const Hand<H>& hand) {
   const double reach = hand_reach(hand);
   std::vector<typename Hand<H>::Dofs> shapes{open_posture(hand)};
-  if (free_of_self_collision(hand, hand.eigengrasp_origin())) shapes.push_back(hand.eigengrasp_origin());
+  if (free_of_self_collision(hand, hand.eigengrasp_origin())) {
+    shapes.push_back(hand.eigengrasp_origin());
+  }
   std::vector<SphereStart<H>> starts;
   for (std::size_t s = 0; s < sphere_fractions.size(); ++s) {
     const double radius = sphere_fractions[s] * reach;
@@ -292,11 +295,12 @@ TYPED_TEST_P(HandBattery, ChainsAreContiguousInAnyPosture) {
 TYPED_TEST_P(HandBattery, EigengraspsRoundTripInsideTheLimits) {
   namespace battery = graspdb::hand_battery;
   using Amplitudes = typename graspdb::Hand<TypeParam>::Amplitudes;
+  using Dofs = typename graspdb::Hand<TypeParam>::Dofs;
   const auto& hand = this->hand_;
   constexpr int dims = graspdb::Hand<TypeParam>::eigengrasp_dim;
   const auto& basis = hand.eigengrasp_basis();
   const auto inside = [&](const Amplitudes& a) {
-    const auto raw = hand.eigengrasp_origin() + basis * a;
+    const Dofs raw = hand.eigengrasp_origin() + basis * a;
     return hand.clamp(raw) == raw;
   };
   // Every eigengrasp moves the origin within the limits, one way or the other, and the
@@ -307,7 +311,8 @@ TYPED_TEST_P(HandBattery, EigengraspsRoundTripInsideTheLimits) {
       const Amplitudes a = t * Amplitudes::Unit(e);
       if (!inside(a)) continue;
       ++inside_steps;
-      EXPECT_LT((graspdb::dofs_to_eigengrasp(hand, graspdb::eigengrasp_to_dofs(hand, a)) - a).norm(), 1e-12)
+      const Dofs q = graspdb::eigengrasp_to_dofs(hand, a);
+      EXPECT_LT((graspdb::dofs_to_eigengrasp(hand, q) - a).norm(), 1e-12)
           << "eigengrasp " << e << " amplitude " << t;
     }
     EXPECT_GT(inside_steps, 0) << "eigengrasp " << e << " leaves the limits both ways at once";
@@ -315,7 +320,7 @@ TYPED_TEST_P(HandBattery, EigengraspsRoundTripInsideTheLimits) {
   // Any posture projects to the amplitudes whose residual is orthogonal to the subspace.
   for (const auto& q : battery::postures(hand, 10, 11)) {
     const Amplitudes a = graspdb::dofs_to_eigengrasp(hand, q);
-    const auto residual = q - hand.eigengrasp_origin() - basis * a;
+    const Dofs residual = q - hand.eigengrasp_origin() - basis * a;
     EXPECT_LT((basis.transpose() * residual).norm(), 1e-12 * (1.0 + q.norm())) << q.transpose();
   }
 }
@@ -331,7 +336,8 @@ TYPED_TEST_P(HandBattery, PosturesRespectTheLimits) {
   const auto joints_within = [&](const typename Hand::JointValues& v) {
     for (int j = 0; j < Hand::joint_count; ++j) {
       const double slack = 1e-12 * (1.0 + std::abs(v[j]));
-      if (!(v[j] >= hand.joint(j).lower - slack && v[j] <= hand.joint(j).upper + slack)) return false;
+      const graspdb::JointSpec& joint = hand.joint(j);
+      if (!(v[j] >= joint.lower - slack && v[j] <= joint.upper + slack)) return false;
     }
     return true;
   };
@@ -343,12 +349,14 @@ TYPED_TEST_P(HandBattery, PosturesRespectTheLimits) {
   EXPECT_EQ(hand.clamp(hand.upper() + Dofs::Ones()), hand.upper());
   for (int e = 0; e < Hand::eigengrasp_dim; ++e) {
     for (const double t : {-100.0, 100.0}) {
-      EXPECT_TRUE(within(graspdb::eigengrasp_to_dofs(hand, t * Hand::Amplitudes::Unit(e)))) << e << ' ' << t;
+      const Dofs q = graspdb::eigengrasp_to_dofs(hand, t * Hand::Amplitudes::Unit(e));
+      EXPECT_TRUE(within(q)) << "eigengrasp " << e << " amplitude " << t;
     }
   }
   // Closing on nothing drives every moving DOF to a limit or a self-contact, never past.
   const graspdb::Object far = battery::sphere(0.01 * battery::hand_reach(hand));
-  auto start = graspdb::HandState<TypeParam>::at(hand, graspdb::Pose::Identity(), battery::open_posture(hand));
+  auto start = graspdb::HandState<TypeParam>::at(hand, graspdb::Pose::Identity(),
+                                                 battery::open_posture(hand));
   start.pose.translation() = graspdb::Vec3(100.0 * battery::hand_reach(hand), 0.0, 0.0);
   const auto closed = graspdb::autograsp(hand, start, far, this->scratch_);
   EXPECT_TRUE(within(closed.state.dofs)) << closed.state.dofs.transpose();
@@ -366,7 +374,8 @@ TYPED_TEST_P(HandBattery, AutograspAgreesWithTheFixedStepClosure) {
     // The middle sphere, from each posture with the approach axis through its centre.
     if (start.sphere != 1 || !start.centred) continue;
     const graspdb::Object ball = battery::sphere(start.radius);
-    const auto approached = graspdb::approach_until_contact(hand, start.state, ball, 3.0 * reach, scratch);
+    const auto approached =
+        graspdb::approach_until_contact(hand, start.state, ball, 3.0 * reach, scratch);
     ASSERT_FALSE(approached.started_in_collision);
     const auto fast = graspdb::autograsp(hand, approached.state, ball, scratch);
     const auto fast_state = fast.state;
@@ -376,7 +385,8 @@ TYPED_TEST_P(HandBattery, AutograspAgreesWithTheFixedStepClosure) {
     // may stop in either order. (A breakaway DOF runs on past its held joints, so the DOFs
     // themselves may differ by more.)
     EXPECT_LE((fast_state.joints - stepped.state.joints).cwiseAbs().maxCoeff(), bound)
-        << "fast " << fast_state.joints.transpose() << "\nstepped " << stepped.state.joints.transpose();
+        << "fast " << fast_state.joints.transpose() << "\nstepped "
+        << stepped.state.joints.transpose();
     EXPECT_FALSE(graspdb::in_collision(hand, fast_state, ball, scratch));
     closed_on_sphere += stepped.contacts.empty() ? 0 : 1;
   }
@@ -398,7 +408,8 @@ TYPED_TEST_P(HandBattery, ContactsLieOnTheSurfaceWithInwardNormals) {
       ASSERT_TRUE(surface.has_value());
       EXPECT_LT(surface->distance, 1e-6 * start.radius) << "contact on " << hand.link(c.link).name;
       EXPECT_NEAR(c.normal.norm(), 1.0, 1e-12);
-      EXPECT_GT(c.normal.dot(-c.point.normalized()), 0.99) << "contact on " << hand.link(c.link).name;
+      EXPECT_GT(c.normal.dot(-c.point.normalized()), 0.99)
+          << "contact on " << hand.link(c.link).name;
       EXPECT_EQ(c.mu, hand.link(c.link).mu);
       ++checked;
     }
