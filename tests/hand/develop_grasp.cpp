@@ -68,7 +68,7 @@ void expect_pipeline_is_the_composition(const Hand<H>& hand, const HandState<H>&
   const auto closed = autograsp(hand, approached.state, object, scratch);
   const std::vector<Contact> contacts(closed.contacts.begin(), closed.contacts.end());
   const GraspQuality q = hand_grasp_quality(hand, object, contacts, scratch, VolumePolicy::always);
-  EXPECT_EQ(g.status, DevelopStatus::ok);
+  EXPECT_EQ(g.status, contacts.empty() ? DevelopStatus::no_contact : DevelopStatus::ok);
   EXPECT_EQ(g.approached, approached.state);
   EXPECT_EQ(g.approach_distance, approached.distance);
   EXPECT_EQ(g.approach_contact, approached.contact);
@@ -165,25 +165,27 @@ TEST(DevelopGrasp, AStartThatMissesTheObjectStopsAfterTheApproachWhenContactIsRe
   EXPECT_FALSE(g.quality.form_closure);
 }
 
-// Approaching 3 cm from 0.2 m above the ball touches nothing: the hand closes from the start.
+// Approaching 3 cm from 0.2 m above a bead of radius 5 mm touches nothing: the hand closes from
+// the start.
 TEST(DevelopGrasp, ThePalmRuleClosesFromTheStartUnlessThePalmTouched) {
   const Hand<Barrett3> hand;
   HandScratch<Barrett3> scratch;
-  const Object ball(make_icosphere(0.04, 3), "ball");
+  const Object bead(make_icosphere(0.005, 2), "bead");
   DevelopOptions options;
   options.approach_distance = 0.03;
   options.close_at = CloseAt::palm_contact_else_start;
   const auto far = barrett_from_above(hand, Vec3(0, 0, 0.2), {0.0, -2.0});
-  const DevelopedGrasp<Barrett3> g = develop_grasp(hand, far, ball, scratch, options);
+  const DevelopedGrasp<Barrett3> g = develop_grasp(hand, far, bead, scratch, options);
   EXPECT_FALSE(g.approach_contact);
   EXPECT_EQ(g.approached, far);
-  // 2 cm above the ball's top the palm touches within the 3 cm (the open fingers reach out
-  // beside the ball): the hand closes there.
-  const auto near = barrett_from_above(hand, Vec3(0, 0, 0.06), {0.0, -2.0});
-  const auto approach = approach_until_contact(hand, near, ball, 0.03, scratch);
+  // 2.5 cm above the bead's top, the palm's centre over it, the palm touches first: the
+  // knuckles stand more than a centimetre off the approach axis and the open fingers reach out
+  // beyond them. The hand closes where the palm touched.
+  const auto near = barrett_from_above(hand, Vec3(0, 0, 0.03), {0.0, -2.0});
+  const auto approach = approach_until_contact(hand, near, bead, 0.03, scratch);
   ASSERT_TRUE(approach.contact);
   ASSERT_EQ(approach.link, 0);
-  const DevelopedGrasp<Barrett3> touching = develop_grasp(hand, near, ball, scratch, options);
+  const DevelopedGrasp<Barrett3> touching = develop_grasp(hand, near, bead, scratch, options);
   EXPECT_EQ(touching.approached, approach.state);
   EXPECT_EQ(touching.status, DevelopStatus::ok);
 }
