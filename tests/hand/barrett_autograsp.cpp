@@ -16,7 +16,6 @@
 #include "graspdb/hand/motion.hpp"
 #include "graspdb/precompiled_hands.hpp"
 #include "graspdb/testing/autograsp_stepped.hpp"
-#include "graspdb/testing/hand_battery.hpp"
 #include "support.hpp"
 
 namespace graspdb {
@@ -24,8 +23,6 @@ namespace {
 
 using Rubber3 = Barrett<Rubber>;
 using Metal3 = Barrett<Metal>;
-
-GRASPDB_HAND_BATTERY(Barrett, Barrett<Metal>, Barrett<Rubber>);
 
 /// The Barrett hand with its finger clutches locked: the finger DOFs are rigid, so a blocked
 /// proximal link stops its distal link too.

@@ -1,8 +1,8 @@
 // The Barrett hand's link boxes, checked with the toolkit's GJK on the shapes' support
 // functions (link_gap.hpp): open postures free of self-collision at every spread, and the
 // fingers closing onto the palm's working surface (z = 0, approach direction +z). What every
-// hand must satisfy (chains contiguous in any posture, ...) is the hand battery's, run in
-// barrett_autograsp.cpp.
+// hand must satisfy (chains contiguous in any posture, ...) is the hand battery's, run on
+// every registered hand in registry.cpp.
 
 #include <gtest/gtest.h>
 

@@ -11,13 +11,10 @@
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/motion.hpp"
 #include "graspdb/precompiled_hands.hpp"
-#include "graspdb/testing/hand_battery.hpp"
 #include "support.hpp"
 
 namespace graspdb {
 namespace {
-
-GRASPDB_HAND_BATTERY(Human, Human, HumanCgdb);
 
 /// The palm facing a vertical cylinder from +x, the fingers across its axis (the palm's z
 /// axis, index to pinky, along the cylinder), wide open.

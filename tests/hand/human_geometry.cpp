@@ -2,7 +2,8 @@
 // functions (link_gap.hpp): both eigengrasp origins are free of self-collision, the straight
 // fingers clear each other, and the palm's palmar face is the approach plane the fingers
 // close onto. What every hand must satisfy (open postures free of self-collision, chains
-// contiguous in any posture, ...) is the hand battery's, run in human_autograsp.cpp.
+// contiguous in any posture, ...) is the hand battery's, run on every registered hand in
+// registry.cpp.
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,21 @@
 #include <string>
 
 #include "graspdb/precompiled_hands.hpp"
+#include "graspdb/testing/hand_battery.hpp"
 
 namespace graspdb {
 namespace {
+
+// Every registered hand passes the hand battery. The hands are the registry's list, so a hand
+// registered later is tested without another line.
+template <class List>
+struct BatteryHands;
+template <class... H>
+struct BatteryHands<detail::HandList<H...>> {
+  using type = ::testing::Types<H...>;
+};
+INSTANTIATE_TYPED_TEST_SUITE_P(Registered, HandBattery, BatteryHands<RegisteredHands>::type,
+                               hand_battery::HandNames);
 
 TEST(HandRegistry, MapsEveryNameToItsHand) {
   for (const std::string_view name : hand_names) {
