@@ -76,6 +76,6 @@ GRASPDB_REGISTERED_HANDS(GRASPDB_DETAIL_EXTERN_HAND_ALGORITHMS)
 /// The registered hand at position `I` of GRASPDB_REGISTERED_HANDS (the library's translation
 /// unit `I` instantiates its algorithms).
 template <std::size_t I>
-using RegisteredHand = detail::HandAt<I, RegisteredHands>::type;
+using RegisteredHand = typename detail::HandAt<I, RegisteredHands>::type;
 
 }  // namespace graspdb
