@@ -166,20 +166,20 @@ struct ThreeFingerGripper {
     using graspdb::Vec3;
     const graspdb::LinkContact tip_contact =
         M::soft ? graspdb::LinkContact::soft : graspdb::LinkContact::point;
-    // A scissor turret: a capsule of radius 12 mm about the palm normal (the link frame's y
-    // axis), back on the scissor axis, spanning 30 mm to 2 mm below the working surface.
+    // A scissor turret: a capsule of radius 10 mm along the palm normal (the link frame's y
+    // axis) under the finger's hinge, spanning 29 mm to 1 mm below the working surface, so
+    // that the proximal link reaches into it at every angle.
     const auto turret = [] {
       graspdb::Pose offset = graspdb::Pose::Identity();
       offset.linear() =
           Eigen::AngleAxisd(-0.5 * std::numbers::pi, Vec3::UnitX()).toRotationMatrix();
-      offset.translation() = Vec3(-dimensions::hinge_offset, -16.0 * dimensions::mm, 0.0);
-      return graspdb::PlacedShape{graspdb::Capsule(dimensions::mm * 12.0, dimensions::mm * 2.0),
+      offset.translation() = Vec3(0.0, -15.0 * dimensions::mm, 0.0);
+      return graspdb::PlacedShape{graspdb::Capsule(dimensions::mm * 10.0, dimensions::mm * 4.0),
                                   offset};
     };
-    // Proximal: 18 x 20 mm section, from 6 mm behind its hinge (so that it reaches into the
-    // turret, or the palm, at every angle) to 2 mm past the next hinge.
+    // Proximal: 18 x 20 mm section, from 2 mm behind its hinge to 2 mm past the next one.
     const auto proximal = [] {
-      return detail::gripper_box(Vec3(29.0, 9.0, 10.0), Vec3(-27.0, 0.0, 0.0));
+      return detail::gripper_box(Vec3(27.0, 9.0, 10.0), Vec3(-25.0, 0.0, 0.0));
     };
     // Distal: a pad 40 x 16 x 20 mm with 2 mm rounded edges, ending at the fingertip.
     const auto distal = [] {
