@@ -23,6 +23,7 @@
 #include "graspdb/collision/distance.hpp"
 #include "graspdb/collision/intersect.hpp"
 #include "graspdb/collision/ray_cast.hpp"
+#include "graspdb/collision/shape_set.hpp"
 #include "graspdb/geometry/primitives.hpp"
 
 #if GRASPDB_HAVE_FCL
