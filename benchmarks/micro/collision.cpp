@@ -15,6 +15,8 @@
 #include <new>
 #include <memory>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "graspdb/collision/advance.hpp"
@@ -133,7 +135,7 @@ Scene& scene(int triangles) {
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
-  b->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+  b->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("tris")->Unit(benchmark::kMicrosecond);
 }
 
 // --- ours -----------------------------------------------------------------------------
@@ -145,16 +147,16 @@ void BM_TreeBuild(benchmark::State& state) {
     benchmark::DoNotOptimize(tree.nodes().data());
   }
 }
-BENCHMARK(BM_TreeBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TreeBuild)->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("tris")->Unit(benchmark::kMillisecond);
 
-// Arguments: mesh size, link kind, narrowphase (0 gjk, 1 ccd_gjk, 2 ccd_mpr).
+constexpr std::array<const char*, 3> link_names{"box", "capsule", "polytope"};
+
+// One case per link kind and narrowphase, named `<kernel>/<link>/<narrowphase>/tris:<size>`.
 template <bool touching>
-void BM_Intersect(benchmark::State& state) {
+void BM_Intersect(benchmark::State& state, LinkKind kind, Narrowphase method) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  const auto kind = static_cast<std::size_t>(state.range(1));
-  const auto method = static_cast<Narrowphase>(state.range(2));
   const auto& poses = touching ? s.touching[kind] : s.near_miss[kind];
-  const AnyShape link = link_of(static_cast<int>(kind));
+  const AnyShape link = link_of(kind);
   std::size_t i = 0, hits = 0;
   const std::size_t before = allocations.load();
   std::visit(
@@ -165,16 +167,20 @@ void BM_Intersect(benchmark::State& state) {
   state.counters["allocs"] = allocations_per_call(state, before);
   state.counters["hit_rate"] = double(hits) / double(state.iterations());
 }
-void intersect_args(benchmark::internal::Benchmark* b) {
-  for (int kind : {box_link, capsule_link, polytope_link}) {
-    for (int method : {0, 1, 2}) {
-      for (int size : {1000, 10000, 100000}) b->Args({size, kind, method});
+[[maybe_unused]] const bool intersect_registered = [] {
+  constexpr std::array<std::pair<Narrowphase, const char*>, 3> methods{
+      {{Narrowphase::gjk, "gjk"}, {Narrowphase::ccd_gjk, "ccd_gjk"}, {Narrowphase::ccd_mpr, "ccd_mpr"}}};
+  for (LinkKind kind : {box_link, capsule_link, polytope_link}) {
+    for (const auto& [method, method_name] : methods) {
+      const std::string suffix = std::string("/") + link_names[kind] + "/" + method_name;
+      benchmark::RegisterBenchmark(("BM_Intersect_Touching" + suffix).c_str(), BM_Intersect<true>,
+                                   kind, method)->Apply(sizes);
+      benchmark::RegisterBenchmark(("BM_Intersect_NearMiss" + suffix).c_str(), BM_Intersect<false>,
+                                   kind, method)->Apply(sizes);
     }
   }
-  b->ArgNames({"tris", "link", "method"})->Unit(benchmark::kMicrosecond);
-}
-BENCHMARK(BM_Intersect<true>)->Name("BM_Intersect_Touching")->Apply(intersect_args);
-BENCHMARK(BM_Intersect<false>)->Name("BM_Intersect_NearMiss")->Apply(intersect_args);
+  return true;
+}();
 
 /// Contacts within the threshold of `link` at a different seeded pose each call.
 template <class Link>
@@ -343,19 +349,18 @@ void BM_Fcl_TreeBuild(benchmark::State& state) {
   const TriMesh& mesh = scene(static_cast<int>(state.range(0))).mesh;
   for (auto _ : state) benchmark::DoNotOptimize(fcl_model(mesh).get());
 }
-BENCHMARK(BM_Fcl_TreeBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fcl_TreeBuild)->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("tris")->Unit(benchmark::kMillisecond);
 
 std::shared_ptr<fcl::CollisionGeometryd> fcl_link(int kind) {
   if (kind == box_link) return std::make_shared<fcl::Boxd>(2 * link_half);
   return std::make_shared<fcl::Capsuled>(capsule_radius, 2 * capsule_half_length);
 }
 
-// Arguments: mesh size, link kind (box or capsule).
+// Named `<kernel>/<link>/tris:<size>`, as the toolkit's cases.
 template <bool touching>
-void BM_Fcl_Intersect(benchmark::State& state) {
+void BM_Fcl_Intersect(benchmark::State& state, LinkKind kind) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   FclScene& f = fcl_scene(static_cast<int>(state.range(0)));
-  const auto kind = static_cast<std::size_t>(state.range(1));
   const auto& poses = touching ? s.touching[kind] : s.near_miss[kind];
   fcl::CollisionObjectd link(fcl_link(static_cast<int>(kind)));
   const fcl::CollisionRequestd request;
@@ -379,14 +384,16 @@ void BM_Fcl_Intersect(benchmark::State& state) {
   state.counters["hit_rate"] = double(hits) / double(state.iterations());
   state.counters["disagree"] = double(disagree) / double(pose_count);
 }
-void fcl_intersect_args(benchmark::internal::Benchmark* b) {
-  for (int kind : {box_link, capsule_link}) {
-    for (int size : {1000, 10000, 100000}) b->Args({size, kind});
+[[maybe_unused]] const bool fcl_intersect_registered = [] {
+  for (LinkKind kind : {box_link, capsule_link}) {
+    const std::string suffix = std::string("/") + link_names[kind];
+    benchmark::RegisterBenchmark(("BM_Fcl_Intersect_Touching" + suffix).c_str(),
+                                 BM_Fcl_Intersect<true>, kind)->Apply(sizes);
+    benchmark::RegisterBenchmark(("BM_Fcl_Intersect_NearMiss" + suffix).c_str(),
+                                 BM_Fcl_Intersect<false>, kind)->Apply(sizes);
   }
-  b->ArgNames({"tris", "link"})->Unit(benchmark::kMicrosecond);
-}
-BENCHMARK(BM_Fcl_Intersect<true>)->Name("BM_Fcl_Intersect_Touching")->Apply(fcl_intersect_args);
-BENCHMARK(BM_Fcl_Intersect<false>)->Name("BM_Fcl_Intersect_NearMiss")->Apply(fcl_intersect_args);
+  return true;
+}();
 
 // FCL has no distance-threshold contact query: the equivalent is a collision query, every
 // contact enabled, of the capsule grown by the threshold (exact for a capsule).

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <string>
 
 #include "graspdb/geometry/io/load_mesh.hpp"
@@ -15,12 +16,17 @@ namespace {
 
 using namespace graspdb;
 
-// Tori of 2 * M * N triangles: 1,024, 10,000 and 102,400.
-constexpr std::array<std::array<int, 2>, 3> torus_segments{{{32, 16}, {100, 50}, {320, 160}}};
-
-TriMesh torus(int size_index) {
-  const auto [m, n] = torus_segments[static_cast<std::size_t>(size_index)];
+// Tori of 2 * M * N triangles, named by the nearest round count: 1k is 1,024 triangles, 10k is
+// 10,000 and 100k is 102,400.
+TriMesh torus(std::int64_t round_triangles) {
+  const auto [m, n] = round_triangles <= 1000    ? std::array<int, 2>{32, 16}
+                      : round_triangles <= 10000 ? std::array<int, 2>{100, 50}
+                                                 : std::array<int, 2>{320, 160};
   return make_torus(0.1, 0.03, m, n);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  b->Arg(1000)->Arg(10000)->Arg(100000)->ArgName("tris")->Unit(benchmark::kMicrosecond);
 }
 
 void append_float(std::string& out, double value) {
@@ -54,7 +60,7 @@ std::string format_ascii_stl(const TriMesh& mesh) {
 
 template <class Format, class Parse>
 void run(benchmark::State& state, Format&& format, Parse&& parse) {
-  const TriMesh mesh = torus(static_cast<int>(state.range(0)));
+  const TriMesh mesh = torus(state.range(0));
   const std::string bytes = format(mesh);
   const std::span<const char> view(bytes.data(), bytes.size());
   for (auto _ : state) {
@@ -110,13 +116,13 @@ void BM_LoadMeshDispatchPlyBinary(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ParseOff)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParseObj)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParsePlyAscii)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParsePlyBinary)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParsePlyBinaryBigEndian)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParseStlBinary)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParseStlAscii)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LoadMeshDispatchPlyBinary)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ParseOff)->Apply(sizes);
+BENCHMARK(BM_ParseObj)->Apply(sizes);
+BENCHMARK(BM_ParsePlyAscii)->Apply(sizes);
+BENCHMARK(BM_ParsePlyBinary)->Apply(sizes);
+BENCHMARK(BM_ParsePlyBinaryBigEndian)->Apply(sizes);
+BENCHMARK(BM_ParseStlBinary)->Apply(sizes);
+BENCHMARK(BM_ParseStlAscii)->Apply(sizes);
+BENCHMARK(BM_LoadMeshDispatchPlyBinary)->Arg(100000)->ArgName("tris")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -17,6 +17,7 @@
 #include "graspdb/geometry/io/off.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
 #include "graspdb/geometry/primitives.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace graspdb {
@@ -29,23 +30,13 @@ void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
-std::string expect_error(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return {};
-}
-
 TEST(PreparedModel, MalformedMeshIsAnErrorNamingTheFile) {
   TempDir dir("malformed");
   write_text(dir.path() / "m3.off", "OFF\n3 1 0\n0 0 0\n1 0 zero\n0 1 0\n3 0 1 2\n");
   const std::vector<ModelFile> models = read_model_directory(dir.path());
   ASSERT_EQ(models.size(), 1u);
   ZernikeScratch scratch;
-  const std::string message = expect_error([&] { prepare_model(models[0], database_scales, true, scratch); });
+  const std::string message = test::error_message([&] { prepare_model(models[0], database_scales, true, scratch); });
   EXPECT_NE(message.find("m3.off"), std::string::npos) << message;
 }
 
@@ -89,7 +80,7 @@ TEST(BuildJobs, ShardParsingAcceptsOnlyOneBasedIndicesUpToTheCount) {
   EXPECT_EQ(parse_shard("1/1"), (Shard{1, 1}));
   EXPECT_EQ(parse_shard("2/3"), (Shard{2, 3}));
   for (const char* bad : {"3/2", "0/2", "1/0", "-1/2", "1", "a/2", "1/2x", "/2", "1/", ""}) {
-    const std::string message = expect_error([&] { parse_shard(bad); });
+    const std::string message = test::error_message([&] { parse_shard(bad); });
     EXPECT_NE(message.find(std::string("'") + bad + "'"), std::string::npos) << message;
   }
   EXPECT_THROW(check_shard(Shard{0, 2}), Error);

@@ -21,6 +21,7 @@
 #include "graspdb/dataset/object_set.hpp"
 #include "graspdb/geometry/io/off.hpp"
 #include "graspdb/geometry/primitives.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace graspdb {
@@ -37,16 +38,6 @@ void write_text(const fs::path& p, const std::string& text) {
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::string expect_error(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return {};
 }
 
 TEST(ModelDirectory, ReadsFlatAndPsbLayoutsSortedByNameWithLabelsFinestFirst) {
@@ -77,15 +68,15 @@ TEST(ModelDirectory, ReadsFlatAndPsbLayoutsSortedByNameWithLabelsFinestFirst) {
 }
 
 TEST(ModelDirectory, RefusesMissingDirectoriesEmptyDirectoriesAndDuplicateNames) {
-  EXPECT_NE(expect_error([] { read_model_directory("/no/such/models/dir"); }).find("/no/such/models/dir"),
+  EXPECT_NE(test::error_message([] { read_model_directory("/no/such/models/dir"); }).find("/no/such/models/dir"),
             std::string::npos);
   TempDir dir("errors");
-  EXPECT_NE(expect_error([&] { read_model_directory(dir.path()); }).find("no mesh file"),
+  EXPECT_NE(test::error_message([&] { read_model_directory(dir.path()); }).find("no mesh file"),
             std::string::npos);
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
   fs::create_directories(dir.path() / "sub");
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "sub" / "m1.off");
-  EXPECT_NE(expect_error([&] { read_model_directory(dir.path()); })
+  EXPECT_NE(test::error_message([&] { read_model_directory(dir.path()); })
                 .find("two mesh files define the model 'm1'"),
             std::string::npos);
 }
@@ -95,7 +86,7 @@ TEST(ModelDirectory, ClaIdWithoutAMeshIsAnErrorNamingTheClaFile) {
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
   write_cla(cla_from_labels(Labels{{"1", {"box", "primitive"}}, {"7", {"box", "primitive"}}}),
             dir.path() / "set.cla");
-  const std::string message = expect_error([&] { read_model_directory(dir.path()); });
+  const std::string message = test::error_message([&] { read_model_directory(dir.path()); });
   EXPECT_NE(message.find("set.cla"), std::string::npos) << message;
   EXPECT_NE(message.find("model 7"), std::string::npos) << message;
 }
@@ -121,7 +112,7 @@ TEST(ModelDirectory, TwoDifferentLabelsForOneModelAreAnErrorNamingBothFiles) {
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
   write_cla(cla_from_labels(Labels{{"1", {"box", "primitive"}}}), dir.path() / "set.cla");
   write_label_table({{"m1", {"brick", "primitive"}}}, dir.path() / label_table_file);
-  const std::string message = expect_error([&] { read_model_directory(dir.path()); });
+  const std::string message = test::error_message([&] { read_model_directory(dir.path()); });
   EXPECT_NE(message.find("labels.tsv"), std::string::npos) << message;
   EXPECT_NE(message.find("set.cla"), std::string::npos) << message;
   EXPECT_NE(message.find("primitive/brick"), std::string::npos) << message;
@@ -131,11 +122,11 @@ TEST(ModelDirectory, ATableNameWithoutAMeshOrAMalformedTableIsAnErrorNamingTheTa
   TempDir dir("table_errors");
   write_off(make_box(Vec3(0.05, 0.06, 0.07)), dir.path() / "m1.off");
   write_label_table({{"m2", {"box", "primitive"}}}, dir.path() / label_table_file);
-  std::string message = expect_error([&] { read_model_directory(dir.path()); });
+  std::string message = test::error_message([&] { read_model_directory(dir.path()); });
   EXPECT_NE(message.find("labels.tsv"), std::string::npos) << message;
   EXPECT_NE(message.find("model m2"), std::string::npos) << message;
   write_text(dir.path() / label_table_file, "m1 primitive/box\n");
-  message = expect_error([&] { read_model_directory(dir.path()); });
+  message = test::error_message([&] { read_model_directory(dir.path()); });
   EXPECT_NE(message.find("labels.tsv"), std::string::npos) << message;
   EXPECT_NE(message.find("line 1"), std::string::npos) << message;
 }
@@ -182,7 +173,7 @@ TEST(ModelDirectory, WritingIntoAFileIsAnErrorNamingIt) {
   TempDir dir("not_a_dir");
   write_text(dir / "taken", "a file");
   const std::vector<std::uint32_t> ids{0};
-  const std::string message = expect_error([&] { write_object_set(dir / "taken", ids, 1); });
+  const std::string message = test::error_message([&] { write_object_set(dir / "taken", ids, 1); });
   EXPECT_NE(message.find("taken"), std::string::npos) << message;
 }
 

@@ -12,6 +12,7 @@
 
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/hand.hpp"
+#include "graspdb/testing/hand_battery.hpp"
 #include "link_gap.hpp"
 
 #include "support/angles.hpp"
@@ -32,7 +33,7 @@ TEST(BarrettGeometry, OpenPosturesAreFreeOfSelfCollision) {
     for (const double q : {0.0, origin_fingers}) postures.emplace_back(spread, q, q, q);
   }
   for (const BarrettDofs& q : postures) {
-    const auto poses = test::link_poses(hand, q);
+    const auto poses = hand_battery::link_poses(hand, q);
     for (const auto& [k, m] : hand.collision_pairs()) {
       EXPECT_GT(test::link_gap(hand, poses, k, m), 0.0)
           << "spread " << q[0] << " fingers " << q[1] << ": " << hand.link(k).name << " and "
@@ -55,7 +56,7 @@ TEST(BarrettGeometry, ClosingFingersComeDownOnTheWorkingSurface) {
     for (const int k : distal_links) {
       // The first finger closure at which the distal link touches the palm, by bisection.
       const auto gap = [&](double q) {
-        return test::link_gap(hand, test::link_poses(hand, BarrettDofs(spread, q, q, q)), 0, k);
+        return test::link_gap(hand, hand_battery::link_poses(hand, BarrettDofs(spread, q, q, q)), 0, k);
       };
       double open = 0.0, closed = hand.upper()[1];
       ASSERT_GT(gap(open), 0.0);
@@ -70,7 +71,7 @@ TEST(BarrettGeometry, ClosingFingersComeDownOnTheWorkingSurface) {
       }
       // It lands on the working surface, from above: the whole link on the z >= 0 side, at
       // 132.7 degrees, short of the 144 degree limit.
-      const auto poses = test::link_poses(hand, BarrettDofs(spread, open, open, open));
+      const auto poses = hand_battery::link_poses(hand, BarrettDofs(spread, open, open, open));
       EXPECT_NEAR(lowest_z(hand, poses, k), 0.0, 1e-9) << spread << ' ' << k;
       EXPECT_GT(poses[static_cast<std::size_t>(k)].translation().z(), 0.009);
       EXPECT_NEAR(open, 132.735 * deg, 1e-3 * deg);
@@ -90,7 +91,7 @@ TEST(BarrettGeometry, AtTheDofLimitTheFingertipsLieBelowTheWorkingSurface) {
   EXPECT_NEAR(z, -11.074, 1e-3);
   const BarrettHand hand;
   for (const double spread : {0.0, std::numbers::pi}) {
-    const auto poses = test::link_poses(hand, BarrettDofs(spread, hand.upper()[1], hand.upper()[2],
+    const auto poses = hand_battery::link_poses(hand, BarrettDofs(spread, hand.upper()[1], hand.upper()[2],
                                                    hand.upper()[3]));
     for (const int k : distal_links) {
       EXPECT_NEAR(poses[static_cast<std::size_t>(k)].translation().z(), 1e-3 * z, 1e-12);

@@ -14,6 +14,7 @@
 
 #include "graspdb/hand/hand.hpp"
 #include "graspdb/hand/human.hpp"
+#include "graspdb/testing/hand_battery.hpp"
 #include "link_gap.hpp"
 
 namespace graspdb {
@@ -25,7 +26,7 @@ using Dofs = HumanHand::Dofs;
 template <class H>
 void expect_no_self_collision(const Hand<H>& hand, const typename Hand<H>::Dofs& q,
                               const char* posture) {
-  const auto poses = test::link_poses(hand, q);
+  const auto poses = hand_battery::link_poses(hand, q);
   for (const auto& [k, m] : hand.collision_pairs()) {
     EXPECT_GT(test::link_gap(hand, poses, k, m), 0.0)
         << posture << ": " << hand.link(k).name << " and " << hand.link(m).name;
@@ -41,7 +42,7 @@ TEST(HumanGeometry, EigengraspOriginsAreFreeOfSelfCollision) {
 
 TEST(HumanGeometry, StraightFingersClearTheirNeighboursByHalfAMillimetre) {
   const HumanHand hand;
-  const auto poses = test::link_poses(hand, Dofs::Zero());
+  const auto poses = hand_battery::link_poses(hand, Dofs::Zero());
   // The tightest pairs, index-middle and ring-pinky proximal phalanges, side by side.
   EXPECT_GT(test::link_gap(hand, poses, 1, 4), 5e-4);
   EXPECT_GT(test::link_gap(hand, poses, 7, 10), 5e-4);
@@ -95,8 +96,8 @@ TEST(HumanGeometry, FingersCloseOntoThePalmarFace) {
   for (int d = 0; d < 16; ++d) {
     if (hand.velocity()[d] > 0.0) fist[d] = hand.upper()[d];
   }
-  const auto open = test::link_poses(hand, Dofs::Zero());
-  const auto closed = test::link_poses(hand, fist);
+  const auto open = hand_battery::link_poses(hand, Dofs::Zero());
+  const auto closed = hand_battery::link_poses(hand, fist);
   const double face_y = hand.approach_frame().translation().y();
   for (int c = 0; c < 4; ++c) {
     const int tip = hand.chain_tip(c);

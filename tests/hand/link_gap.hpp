@@ -1,7 +1,8 @@
 #pragma once
 // The gap between two links of a hand, for the geometry tests: the toolkit's GJK
 // (collision/detail/gjk.hpp) run on the shapes' cores through their support functions, minus
-// both roundings. Independent of the hand layer's own self-collision code.
+// both roundings. Independent of the hand layer's own self-collision code and of the hand
+// battery's `link_gap` (collision/shape_pair.hpp), which it checks.
 
 #include <algorithm>
 #include <cstdint>
@@ -52,14 +53,6 @@ double link_gap(const Hand<H>& hand, const typename Hand<H>::LinkPoses& poses, i
     }
   }
   return gap;
-}
-
-/// Link poses in the palm frame at DOFs `q`.
-template <HandModel H>
-typename Hand<H>::LinkPoses link_poses(const Hand<H>& hand, const typename Hand<H>::Dofs& q) {
-  typename Hand<H>::LinkPoses poses;
-  hand.forward_kinematics(hand.joint_values(q), poses);
-  return poses;
 }
 
 }  // namespace graspdb::test

@@ -72,8 +72,8 @@ AdvanceResult advance_to_contact(std::span<const double> speed, double s_end, do
     throw Error("advance_to_contact", "s_end", "must be finite and non-negative, got " + std::to_string(s_end));
   }
   const std::size_t items = speed.size();
-  scratch.gap.resize(items);
-  scratch.gap_at.resize(items);
+  scratch.gap.assign(items, 0.0);
+  scratch.gap_at.assign(items, 0.0);
   scratch.separating.assign(items, 0);
   const auto tested = [&](std::size_t i) { return speed[i] > 0.0; };
   // Measures item i at s (the configuration must be placed there); true when within tolerance.
