@@ -112,11 +112,13 @@ BENCHMARK(BM_TransferOneGrasp)->Arg(1)->Arg(0)->ArgName("volume")->Unit(benchmar
 const std::vector<SourceModel>& big_source() {
   static const std::vector<SourceModel> source = [] {
     Rng rng(3);
+    // Appended rather than `"c" + std::to_string(n)`, which GCC 12 misreads (-Wrestrict).
+    const auto named = [](char prefix, std::size_t n) { return std::string(1, prefix).append(std::to_string(n)); };
     std::vector<SourceModel> out(7256);
     for (std::size_t i = 0; i < out.size(); ++i) {
       SourceModel& m = out[i];
       m.id = static_cast<std::int64_t>(i);
-      m.label = {"c" + std::to_string(i % 17), "s" + std::to_string(i % 5)};
+      m.label = {named('c', i % 17), named('s', i % 5)};
       m.descriptor.resize(121);
       for (int d = 0; d < 121; ++d) m.descriptor[d] = rng.uniform() / (1.0 + d);
       const double r = rng.uniform(0.03, 0.08);
