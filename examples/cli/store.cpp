@@ -1,7 +1,7 @@
 // The database subcommands over a store file:
 //   graspdb stats --db FILE [--json]          the paper's Table I and the build's progress
 //   graspdb export --db FILE --out DIR        CGDB flat text (millimetres, w x y z)
-//   graspdb import DIR --db FILE              CGDB flat text into a new (empty) store
+//   graspdb import DIR --db FILE              CGDB flat text into a new (empty) store, all or nothing
 //   graspdb merge SHARD... --db FILE          combine shard stores, refusing conflicting rows
 
 #include <cstdint>
@@ -80,9 +80,8 @@ int run_import(const Words& words) {
   args.expect_positionals(1);
   const std::filesystem::path dir = args.positional(0, "DIR");
   const std::filesystem::path db = db_argument(args);
-  if (!std::filesystem::is_directory(dir)) throw Error(dir.string(), "", "no such directory");
-  SqliteStore store = SqliteStore::open(db, OpenMode::create);
-  const CgdbTextReport report = import_cgdb_text(dir, store);
+  // A new --db appears only when the whole import succeeded; an existing one must be empty.
+  const CgdbTextReport report = import_cgdb_text(dir, db);
   if (args.json()) {
     JsonWriter json;
     json.begin_object();
@@ -103,14 +102,10 @@ int run_merge(const Words& words) {
   const Arguments args(words, {"--db"}, {});
   const std::filesystem::path db = db_argument(args);
   if (args.positionals().empty()) throw UsageError("missing SHARD");
-  std::vector<std::filesystem::path> shards;
-  for (const std::string& s : args.positionals()) {
-    // Opened read-only first, so a bad shard is reported before --db is created.
-    SqliteStore::open(s, OpenMode::read_only);
-    shards.emplace_back(s);
-  }
-  SqliteStore store = SqliteStore::open(db, OpenMode::create);
-  const MergeReport report = merge_stores(shards, store);
+  const std::vector<std::filesystem::path> shards(args.positionals().begin(), args.positionals().end());
+  // A new --db appears only when the whole merge succeeded; an existing one is rewritten in
+  // one transaction or not at all.
+  const MergeReport report = merge_stores(shards, db);
   if (args.json()) {
     JsonWriter json;
     json.begin_object();

@@ -177,9 +177,9 @@ TEST_F(CgdbTextMalformed, RefusesBadColumnCountsNumbersAndArrays) {
 
 TEST_F(CgdbTextMalformed, RefusesDuplicateIdsAndDanglingReferences) {
   expect_refused("hand", [](std::string& s) { replace_field(s, 3, 0, "1"); }, "line 3, column 1", "duplicate id");
-  expect_refused("hand", [](std::string& s) { replace_field(s, 3, 1, "barrett-rubber"); }, "line 3", "UNIQUE");
-  expect_refused("scaled_model", [](std::string& s) { replace_field(s, 2, 3, "99"); }, "line 2", "FOREIGN KEY");
-  expect_refused("grasp", [](std::string& s) { replace_field(s, 5, 2, "77"); }, "line 5", "FOREIGN KEY");
+  expect_refused("hand", [](std::string& s) { replace_field(s, 3, 1, "barrett-rubber"); }, "line 3", "also the name on line 2");
+  expect_refused("scaled_model", [](std::string& s) { replace_field(s, 2, 3, "99"); }, "line 2", "refers to no row: 99");
+  expect_refused("grasp", [](std::string& s) { replace_field(s, 5, 2, "77"); }, "line 5", "refers to no row: 77");
 }
 
 TEST_F(CgdbTextMalformed, RefusesMissingFilesUnknownTablesAndNonEmptyStores) {

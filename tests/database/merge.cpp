@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "graspdb/database/cgdb_text.hpp"
 #include "graspdb/database/compare.hpp"
 #include "store_support.hpp"
 
@@ -141,6 +144,112 @@ TEST(Merge, ConflictingRowsAreRefusedNamingBothFilesAndNothingIsWritten) {
     }
     EXPECT_TRUE(content_difference(read_content(merged), before, {true, {}}).empty());
   }
+}
+
+// The CGDB text of the store file `file`, every table concatenated.
+std::string merged_texts(const std::filesystem::path& file) {
+  std::string all;
+  for (const CgdbTextFile& f : format_cgdb_text(SqliteStore::open(file, OpenMode::read_only))) {
+    all += f.source + "\n" + f.content;
+  }
+  return all;
+}
+
+TEST(Merge, InputsInAnyOrderGiveByteIdenticalExports) {
+  TempDir dir("merge");
+  {
+    SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+    build(a, 1, 2);
+    a.ensure_distance_function("PSB", "same class");
+    a.ensure_alignment_method("PCA");
+    SqliteStore b = SqliteStore::open(dir / "b.sqlite", OpenMode::create);
+    build(b, 2, 2, true);
+    b.ensure_alignment_method("ICP");
+    b.ensure_grasp_source("HUMAN", "by hand");
+    // c: shard 1 again, its jobs done in other wall times (longer for one, shorter for another).
+    SqliteStore c = SqliteStore::open(dir / "c.sqlite", OpenMode::create);
+    build(c, 1, 2);
+    c.connection().execute("UPDATE build_job SET build_job_seconds = build_job_seconds + 5 WHERE build_job_status = 'done'");
+    c.connection().execute("UPDATE build_job SET build_job_seconds = 0.25 WHERE build_job_id = (SELECT max(build_job_id) FROM build_job WHERE build_job_status = 'done')");
+  }
+  const std::vector<std::vector<std::string>> orders{{"a", "b", "c"}, {"c", "b", "a"}, {"b", "a", "c"}, {"c", "a", "b"}};
+  std::vector<std::string> exports;
+  for (std::size_t i = 0; i < orders.size(); ++i) {
+    std::vector<std::filesystem::path> inputs;
+    for (const std::string& name : orders[i]) inputs.push_back(dir / (name + ".sqlite"));
+    const std::filesystem::path out = dir / test::numbered("merged", static_cast<long long>(i));
+    merge_stores(inputs, out);
+    exports.push_back(merged_texts(out));
+    EXPECT_EQ(exports[i], exports[0]) << "inputs in order " << i;
+  }
+  // Lookup ids by name: PSB before ZERNIKE, ICP before PCA, EIGENGRASPS before HUMAN.
+  const SqliteStore merged = SqliteStore::open(dir / "merged0", OpenMode::read_only);
+  EXPECT_EQ(merged.distance_functions().front().name, "PSB");
+  EXPECT_EQ(merged.alignment_methods().front().name, "ICP");
+  EXPECT_EQ(merged.grasp_sources().front().name, "EIGENGRASPS");
+  EXPECT_EQ(merged.hands().front().name, "barrett-rubber");
+  // Of a job done in a and in c, the shorter wall time.
+  const SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::read_only);
+  const StoreContent in_a = read_content(a), in_merged = read_content(merged);
+  int shorter_in_c = 0;
+  for (const auto& [key, job] : in_a.jobs) {
+    if (job.status != JobStatus::done) continue;
+    const double kept = in_merged.jobs.at(key).seconds;
+    EXPECT_TRUE(kept == job.seconds || kept == 0.25) << detail::key_text(key);
+    shorter_in_c += kept == 0.25;
+  }
+  EXPECT_EQ(shorter_in_c, 1);
+}
+
+TEST(Merge, AStoreIsNotMergedIntoItself) {
+  TempDir dir("merge");
+  SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+  build(a, 1, 2, true);
+  a.ensure_distance_function("PSB", "same class");   // id 2: renumbering by name would make it 1
+  const auto functions = a.distance_functions();
+  const auto grasps = a.all_grasps();
+  std::filesystem::create_directories(dir / "sub");
+  for (const std::filesystem::path& spelling :
+       {dir / "a.sqlite", dir / "sub/../a.sqlite", std::filesystem::relative(dir / "a.sqlite")}) {
+    const std::vector<std::filesystem::path> inputs{dir / "b-missing.sqlite", spelling};
+    try {
+      merge_stores(inputs, a);
+      ADD_FAILURE() << "merged " << spelling << " into itself";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.input(), spelling.string());
+      EXPECT_NE(e.reason().find("not merged into itself"), std::string::npos) << e.what();
+    }
+  }
+  const std::vector<std::filesystem::path> self{dir / "a.sqlite"};
+  EXPECT_THROW(merge_stores(self, dir / "a.sqlite"), Error);
+  EXPECT_EQ(a.distance_functions(), functions);
+  EXPECT_TRUE(a.all_grasps() == grasps);
+}
+
+TEST(Merge, AFailedMergeLeavesItsTargetAsItWas) {
+  TempDir dir("merge");
+  {
+    SqliteStore a = SqliteStore::open(dir / "a.sqlite", OpenMode::create);
+    build(a, 1, 2);
+    SqliteStore c = SqliteStore::open(dir / "c.sqlite", OpenMode::create);
+    build(c, 1, 2);
+    c.connection().execute("UPDATE original_model SET original_model_grasping_rescale = 2 WHERE original_model_name = 'm2'");
+  }
+  std::ofstream(dir / "text.sqlite") << "not a store";
+  const std::filesystem::path target = dir / "new.sqlite";
+  for (const char* bad : {"c.sqlite", "text.sqlite", "missing.sqlite"}) {
+    const std::vector<std::filesystem::path> inputs{dir / "a.sqlite", dir / bad};
+    EXPECT_THROW(merge_stores(inputs, target), Error) << bad;
+    EXPECT_FALSE(std::filesystem::exists(target)) << bad;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename().string().find("partial"), std::string::npos) << entry.path();
+  }
+  // A good merge into the same path creates it.
+  const std::vector<std::filesystem::path> good{dir / "a.sqlite"};
+  EXPECT_EQ(merge_stores(good, target).counts.grasps, 18);
+  EXPECT_TRUE(database_content_equal(SqliteStore::open(target, OpenMode::read_only),
+                                     SqliteStore::open(dir / "a.sqlite", OpenMode::read_only)));
 }
 
 TEST(Compare, FindsTheFirstDifferenceByNames) {

@@ -87,7 +87,7 @@ inline OriginalModelRecord random_model(std::uint64_t& state, const std::string&
   m.name = name;
   m.geometry_path = "db/0/" + name + "/" + name + ".off";
   m.label = std::move(label);
-  m.rescale = awkward(state, 0.001, 2.0);
+  m.rescale = std::abs(awkward(state, 0.001, 2.0)) + std::numeric_limits<double>::denorm_min();   // > 0
   m.approximate_radius = uniform(state, 0.03, 0.08);
   m.center_of_mass = Vec3(awkward(state, -0.1, 0.1), uniform(state, -0.1, 0.1), uniform(state, -0.1, 0.1));
   m.principal_axes = random_pose(state).linear();

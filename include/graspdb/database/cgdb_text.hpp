@@ -16,15 +16,32 @@
 /// export then import reproduces every double bit-exactly (and every id). A reader that
 /// parses the mm value and divides by 1000 gets the same value, or one ulp off.
 ///
-/// Import is all or nothing (one transaction) into an empty store; a missing file, an
-/// unknown `.txt` table, a wrong header, a wrong column count, a malformed number or array,
-/// a duplicate id or a dangling reference is an `Error` naming the file, the line and why.
+/// Import checks everything before it writes anything, and stops at the first failure with
+/// an `Error` naming the file, the line, the column (number and name) and why, quoting the
+/// offending text with unprintable bytes as `\xNN`:
+/// - the files: each table's file present, no unknown `.txt` table, a header of the
+///   table's column names, the table's number of columns on every line;
+/// - each field: integers, numbers and brace arrays well formed, with the array lengths of
+///   the column (positions 7 values, transforms 12, a centre of mass 3, principal axes 9;
+///   the contact columns agree on the number of contacts), ids >= 1 and unique per table;
+/// - each row: the rules of `database/record_checks.hpp` (printable text, finite numbers
+///   within their domains, proper rotations, a pending job without results, ...);
+/// - the CGDB's own position columns and graspdb's transform columns describe the same pose
+///   (to 1e-9 m and 1e-9 per quaternion component, sign free): an edit of one alone is
+///   refused, never silently overwritten by the other;
+/// - across rows: every reference resolves; names are unique per table, and so are a
+///   model's scales, a (scaled model, hand)'s job, a model's neighbours under one function
+///   and an alignment per (model, model, method); every model's descriptor has the same
+///   length, and every grasp of one hand the same numbers of DOFs, eigengrasp amplitudes and
+///   joints; a pending job's scaled model and hand have no grasps, and a done job's
+///   `build_job_grasps` is the number of grasps of its scaled model and hand (so a resumed
+///   build never runs a job twice; grasps without a job, a CGDB's own, are free);
+/// - `graspdb_meta`'s `schema_version`, when present, is one this graspdb reads (1 to the
+///   store's; the text is the same for all of them).
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <optional>
 #include <set>
 #include <span>
 #include <sstream>
@@ -33,15 +50,18 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/database/detail/cgdb_text_format.hpp"
+#include "graspdb/database/detail/cgdb_text_import.hpp"
 #include "graspdb/database/detail/field_text.hpp"
 #include "graspdb/database/detail/sqlite.hpp"
 #include "graspdb/database/detail/sqlite_schema.hpp"
+#include "graspdb/database/new_store.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 
 namespace graspdb {
 
-/// Rows written or read per table, in `cgdb_text_tables` order.
+/// Rows written or read per table, in the format's table order.
 struct CgdbTextReport {
   std::vector<std::pair<std::string, std::size_t>> rows;
   std::size_t total() const noexcept {
@@ -51,226 +71,30 @@ struct CgdbTextReport {
   }
 };
 
-namespace detail {
-
-inline constexpr int mm_shift = 3;
-
-/// The tables of the format, in import order, with their columns.
-struct CgdbTable {
-  const char* name;
-  std::vector<const char*> columns;
+/// One table's text: `table` (`hand`, `grasp`, ...), the name its errors carry (the file's
+/// path, `<table>.txt` in memory) and its content.
+struct CgdbTextFile {
+  std::string table;
+  std::string source;
+  std::string content;
 };
 
-inline const std::vector<CgdbTable>& cgdb_tables() {
-  static const std::vector<CgdbTable> tables{
-      {"hand", {"hand_id", "hand_name"}},
-      {"grasp_source", {"grasp_source_id", "grasp_source_name", "grasp_source_description"}},
-      {"distance_function",
-       {"distance_function_id", "distance_function_name", "distance_function_description"}},
-      {"alignment_method", {"alignment_method_id", "alignment_method_name"}},
-      {"original_model",
-       {"original_model_id", "original_model_name", "original_model_geometry_path",
-        "original_model_tags", "original_model_grasping_rescale",
-        "original_model_approximate_radius", "original_model_center_of_mass",
-        "original_model_principal_axes", "original_model_descriptor"}},
-      {"scaled_model",
-       {"scaled_model_id", "scaled_model_name", "scaled_model_scale", "original_model_id",
-        "scaled_model_approximate_radius"}},
-      {"build_job",
-       {"build_job_id", "scaled_model_id", "hand_id", "build_job_status", "build_job_seed",
-        "build_job_seconds", "build_job_grasps", "build_job_evaluations"}},
-      {"grasp",
-       {"grasp_id", "scaled_model_id", "hand_id", "grasp_source_id", "grasp_pregrasp_joints",
-        "grasp_pregrasp_position", "grasp_grasp_joints", "grasp_grasp_position",
-        "grasp_contacts", "grasp_epsilon_quality", "grasp_volume_quality", "grasp_energy",
-        "grasp_pregrasp_eigen", "grasp_pregrasp_transform", "grasp_grasp_transform",
-        "grasp_grasp_joint_angles", "grasp_contact_normals", "grasp_contact_mu",
-        "grasp_contact_links", "grasp_contact_frames"}},
-      {"neighbor",
-       {"neighbor_id", "original_model_id", "neighbor_original_model_id",
-        "distance_function_id", "neighbor_distance"}},
-      {"alignment",
-       {"alignment_id", "original_model_id", "alignment_original_model_id",
-        "alignment_method_id", "alignment"}},
-      {"graspdb_meta", {"graspdb_meta_key", "graspdb_meta_value"}},
-  };
-  return tables;
-}
-
-/// One output line being assembled.
-class TextLine {
- public:
-  TextLine& text(std::string_view value, const std::string& file) {
-    if (value.find_first_of("\t\n\r") != std::string_view::npos) {
-      throw Error(file, "value '" + std::string(value) + "'", "holds a tab or line break");
-    }
-    sep();
-    line_ += value;
-    return *this;
-  }
-  TextLine& integer(std::int64_t v) {
-    sep();
-    line_ += std::to_string(v);
-    return *this;
-  }
-  TextLine& real(double v, int shift = 0) {
-    sep();
-    append_shifted(line_, v, shift);
-    return *this;
-  }
-  /// A brace array; `shift_of(i)` gives value i's decimal shift.
-  TextLine& array(std::span<const double> values, std::optional<int> code,
-                  const std::function<int(std::size_t)>& shift_of) {
-    sep();
-    line_ += '{';
-    bool first = true;
-    if (code) {
-      line_ += std::to_string(*code);
-      first = false;
-    }
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!first) line_ += ',';
-      append_shifted(line_, values[i], shift_of(i));
-      first = false;
-    }
-    line_ += '}';
-    return *this;
-  }
-  TextLine& array(std::span<const double> values, int shift = 0) {
-    return array(values, std::nullopt, [shift](std::size_t) { return shift; });
-  }
-  std::string& str() { return line_; }
-
- private:
-  void sep() {
-    if (started_) line_ += '\t';
-    started_ = true;
-  }
-  std::string line_;
-  bool started_ = false;
-};
-
-inline int no_shift(std::size_t) { return 0; }
-inline int mm(std::size_t) { return mm_shift; }
-/// Rows [R | t]: the translation entries (3, 7, 11) are lengths.
-inline int pose_rows_shift(std::size_t i) { return i % 4 == 3 ? mm_shift : 0; }
-/// A CGDB position tx, ty, tz, qw, qx, qy, qz: the first three are lengths.
-inline int position_shift(std::size_t i) { return i < 3 ? mm_shift : 0; }
-
-/// One parsed input line, with the context for its errors.
-class TextFields {
- public:
-  TextFields(std::string file, std::size_t line, std::vector<std::string_view> fields)
-      : file_(std::move(file)), line_(line), fields_(std::move(fields)) {}
-
-  [[noreturn]] void fail(std::size_t column, const std::string& reason) const {
-    throw Error(file_, "line " + std::to_string(line_) + ", column " + std::to_string(column + 1),
-                reason);
-  }
-  [[noreturn]] void fail_line(const std::string& reason) const {
-    throw Error(file_, "line " + std::to_string(line_), reason);
-  }
-  std::string text(std::size_t i) const { return std::string(fields_[i]); }
-  std::int64_t integer(std::size_t i) const {
-    const auto v = parse_int64(fields_[i]);
-    if (!v) fail(i, "not an integer: '" + text(i) + "'");
-    return *v;
-  }
-  std::uint64_t unsigned_integer(std::size_t i) const {
-    const auto v = parse_uint64(fields_[i]);
-    if (!v) fail(i, "not an unsigned integer: '" + text(i) + "'");
-    return *v;
-  }
-  double real(std::size_t i, int shift = 0) const {
-    const auto v = parse_shifted(fields_[i], shift);
-    if (!v) fail(i, "not a number: '" + text(i) + "'");
-    return *v;
-  }
-  std::vector<double> array(std::size_t i, std::optional<int> code,
-                            const std::function<int(std::size_t)>& shift_of,
-                            std::size_t expected = 0) const {
-    const auto elements = brace_elements(fields_[i]);
-    std::size_t first = code ? 1 : 0;
-    if (!elements || elements->size() < first ||
-        (code && parse_int64((*elements)[0]) != std::optional<std::int64_t>(*code))) {
-      fail(i, "malformed array '" + text(i) + "'");
-    }
-    std::vector<double> values;
-    for (std::size_t k = first; k < elements->size(); ++k) {
-      const auto v = parse_shifted((*elements)[k], -shift_of(k - first));
-      if (!v) fail(i, "malformed number '" + std::string((*elements)[k]) + "' in array");
-      values.push_back(*v);
-    }
-    if (expected != 0 && values.size() != expected) {
-      fail(i, "array of " + std::to_string(values.size()) + " values, expected " +
-                  std::to_string(expected));
-    }
-    return values;
-  }
-  std::vector<double> array(std::size_t i, int shift = 0, std::size_t expected = 0) const {
-    return array(i, std::nullopt, [shift](std::size_t) { return shift; }, expected);
-  }
-  const std::string& file() const { return file_; }
-  std::size_t line() const { return line_; }
-
- private:
-  std::string file_;
-  std::size_t line_;
-  std::vector<std::string_view> fields_;
-};
-
-inline std::vector<std::string_view> split_tabs(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t tab = line.find('\t', start);
-    out.push_back(line.substr(start, tab - start));
-    if (tab == std::string_view::npos) break;
-    start = tab + 1;
-  }
-  return out;
-}
-
-inline void write_text_file(const std::filesystem::path& file, const std::string& content) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << content;
-  out.close();
-  if (!out) throw Error(file.string(), "", "cannot write");
-}
-
-inline std::string read_text_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "", "missing or unreadable table file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace detail
-
-/// Writes `store` as CGDB text files into `dir` (created if missing; existing table files
-/// are overwritten). Throws `Error` when a file cannot be written or a text value holds a
-/// tab or line break.
-inline CgdbTextReport export_cgdb_text(const SqliteStore& store, const std::filesystem::path& dir) {
+/// `store` as CGDB text, one file per table in the format's order (`source` is
+/// `<table>.txt`). Throws `Error` when a text value holds a tab or line break.
+inline std::vector<CgdbTextFile> format_cgdb_text(const SqliteStore& store) {
   using detail::TextLine;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) throw Error(dir.string(), "", "cannot create the directory");
-  CgdbTextReport report;
+  std::vector<CgdbTextFile> files;
   for (const detail::CgdbTable& table : detail::cgdb_tables()) {
-    const std::filesystem::path file = dir / (std::string(table.name) + ".txt");
-    const std::string f = file.string();
+    const std::string f = std::string(table.name) + ".txt";
     std::string out;
     for (std::size_t i = 0; i < table.columns.size(); ++i) {
       out += (i ? "\t" : "");
       out += table.columns[i];
     }
     out += '\n';
-    std::size_t rows = 0;
     const auto emit = [&](TextLine& line) {
       out += line.str();
       out += '\n';
-      ++rows;
     };
     const std::string_view name = table.name;
     if (name == "hand") {
@@ -353,166 +177,129 @@ inline CgdbTextReport export_cgdb_text(const SqliteStore& store, const std::file
         emit(l.text(key, f).text(value, f));
       }
     }
-    detail::write_text_file(file, out);
-    report.rows.emplace_back(table.name, rows);
+    files.push_back({table.name, f, std::move(out)});
+  }
+  return files;
+}
+
+namespace detail {
+
+inline void require_empty_store(const SqliteStore& store) {
+  const SqliteStore::Counts c = store.counts();
+  if (c.original_models || c.hands || c.grasps || c.jobs_done || c.jobs_pending ||
+      !store.grasp_sources().empty() || !store.distance_functions().empty() ||
+      !store.alignment_methods().empty()) {
+    throw Error(store.path().string(), "", "import needs an empty store");
+  }
+}
+
+inline std::size_t text_rows(const std::string& content) {
+  std::size_t lines = 0;
+  for (const char c : content) lines += c == '\n';
+  if (!content.empty() && content.back() != '\n') ++lines;
+  return lines == 0 ? 0 : lines - 1;
+}
+
+}  // namespace detail
+
+/// Writes `store` as CGDB text files into `dir` (created if missing; existing table files
+/// are overwritten). Throws `Error` when a file cannot be written or a text value holds a
+/// tab or line break.
+inline CgdbTextReport export_cgdb_text(const SqliteStore& store, const std::filesystem::path& dir) {
+  std::vector<CgdbTextFile> files;
+  try {
+    files = format_cgdb_text(store);
+  } catch (const Error& e) {
+    for (const detail::CgdbTable& t : detail::cgdb_tables()) {
+      if (e.input() == std::string(t.name) + ".txt") throw Error((dir / e.input()).string(), e.location(), e.reason());
+    }
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) throw Error(dir.string(), "", "cannot create the directory");
+  CgdbTextReport report;
+  for (const CgdbTextFile& file : files) {
+    const std::filesystem::path path = dir / file.source;
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << file.content;
+    out.close();
+    if (!out) throw Error(path.string(), "", "cannot write");
+    report.rows.emplace_back(file.table, detail::text_rows(file.content));
   }
   return report;
 }
 
-/// Reads the CGDB text files in `dir` into `store`, which must be empty (no models, hands,
-/// grasps or jobs), keeping every id. All or nothing: on any `Error` (see the file comment)
-/// the store is left as it was.
-inline CgdbTextReport import_cgdb_text(const std::filesystem::path& dir, SqliteStore& store) {
+/// The table files of the CGDB text in `dir`. Throws `Error` for a missing directory, a
+/// missing or unreadable table file, or a `.txt` file that is no table of the format.
+inline std::vector<CgdbTextFile> read_cgdb_text(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) throw Error(dir.string(), "", "no such directory");
   std::set<std::string> known;
   for (const detail::CgdbTable& t : detail::cgdb_tables()) known.insert(std::string(t.name) + ".txt");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string file_name = entry.path().filename().string();
     if (entry.path().extension() == ".txt" && !known.count(file_name)) {
-      throw Error(entry.path().string(), "", "unknown table '" + entry.path().stem().string() + "'");
+      throw Error(entry.path().string(), "",
+                  "unknown table " + detail::quoted_excerpt(entry.path().stem().string()));
     }
   }
-  {
-    const SqliteStore::Counts c = store.counts();
-    if (c.original_models || c.hands || c.grasps || c.jobs_done || c.jobs_pending ||
-        !store.grasp_sources().empty() || !store.distance_functions().empty()) {
-      throw Error(store.path().string(), "", "import needs an empty store");
-    }
-  }
-  CgdbTextReport report;
-  detail::SqliteAtomic atomic(store.connection());
+  std::vector<CgdbTextFile> files;
   for (const detail::CgdbTable& table : detail::cgdb_tables()) {
     const std::filesystem::path file = dir / (std::string(table.name) + ".txt");
-    const std::string f = file.string();
-    const std::string content = detail::read_text_file(file);
-    std::string_view rest = content;
-    std::size_t line_number = 0;
-    std::set<std::string> ids;
-    std::size_t rows = 0;
-    const std::string_view name = table.name;
-    while (!rest.empty()) {
-      const std::size_t end = rest.find('\n');
-      std::string_view line = rest.substr(0, end);
-      rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
-      ++line_number;
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      const auto fields = detail::split_tabs(line);
-      const detail::TextFields row(f, line_number, fields);
-      if (line_number == 1) {
-        bool same = fields.size() == table.columns.size();
-        for (std::size_t i = 0; same && i < fields.size(); ++i) same = fields[i] == table.columns[i];
-        if (!same) row.fail_line("header is not the column names of table '" + std::string(name) + "'");
-        continue;
-      }
-      if (line.empty() && rest.empty()) break;
-      if (fields.size() != table.columns.size()) {
-        row.fail_line(std::to_string(fields.size()) + " columns, expected " +
-                      std::to_string(table.columns.size()));
-      }
-      if (!ids.insert(std::string(fields[0])).second) row.fail(0, "duplicate id '" + row.text(0) + "'");
-      try {
-        if (name == "hand") {
-          store.insert_hand({row.integer(0), row.text(1)});
-        } else if (name == "grasp_source") {
-          store.insert_grasp_source({row.integer(0), row.text(1), row.text(2)});
-        } else if (name == "distance_function") {
-          store.insert_distance_function({row.integer(0), row.text(1), row.text(2)});
-        } else if (name == "alignment_method") {
-          store.insert_alignment_method({row.integer(0), row.text(1)});
-        } else if (name == "original_model") {
-          OriginalModelRecord r;
-          r.id = row.integer(0);
-          r.name = row.text(1);
-          r.geometry_path = row.text(2);
-          const auto tags = detail::parse_tags(fields[3]);
-          if (!tags) row.fail(3, "malformed tags '" + row.text(3) + "'");
-          r.label = *tags;
-          r.rescale = row.real(4, -detail::mm_shift);
-          r.approximate_radius = row.real(5, -detail::mm_shift);
-          const auto com = row.array(6, detail::mm_shift, 3);
-          r.center_of_mass = Vec3(com[0], com[1], com[2]);
-          r.principal_axes = detail::matrix_from_rows(row.array(7, 0, 9));
-          r.descriptor = row.array(8);
-          store.insert_original_model(r);
-        } else if (name == "scaled_model") {
-          store.insert_scaled_model({row.integer(0), row.integer(3), row.text(1), row.real(2),
-                                     row.real(4, -detail::mm_shift)});
-        } else if (name == "build_job") {
-          BuildJobRecord r;
-          r.id = row.integer(0);
-          r.scaled_model_id = row.integer(1);
-          r.hand_id = row.integer(2);
-          const std::string status = row.text(3);
-          if (status != "pending" && status != "done") row.fail(3, "status must be pending or done");
-          r.status = status == "done" ? JobStatus::done : JobStatus::pending;
-          r.seed = row.unsigned_integer(4);
-          r.seconds = row.real(5);
-          r.grasps = row.integer(6);
-          r.evaluations = row.integer(7);
-          store.insert_job(r);
-        } else if (name == "grasp") {
-          GraspRecord r;
-          r.id = row.integer(0);
-          r.scaled_model_id = row.integer(1);
-          r.hand_id = row.integer(2);
-          r.grasp_source_id = row.integer(3);
-          Grasp& g = r.grasp;
-          g.pregrasp_dofs = row.array(4, detail::pose_dof_code, detail::no_shift);
-          row.array(5, detail::space_complete_code, detail::position_shift, 7);
-          g.grasp_dofs = row.array(6, detail::pose_dof_code, detail::no_shift);
-          row.array(7, detail::space_complete_code, detail::position_shift, 7);
-          const auto points = row.array(8, detail::mm_shift);
-          g.epsilon = row.real(9);
-          g.volume = row.real(10);
-          g.energy = row.real(11);
-          g.pregrasp_eigen = row.array(12);
-          g.pregrasp_pose = detail::pose_from_rows(row.array(13, std::nullopt, detail::pose_rows_shift, 12));
-          g.grasp_pose = detail::pose_from_rows(row.array(14, std::nullopt, detail::pose_rows_shift, 12));
-          g.grasp_joints = row.array(15);
-          const auto normals = row.array(16);
-          const auto mus = row.array(17);
-          const auto links = row.array(18);
-          const auto frames = row.array(19);
-          const std::size_t n = mus.size();
-          if (points.size() != 3 * n || normals.size() != 3 * n || links.size() != n ||
-              frames.size() != 9 * n) {
-            row.fail_line("the contact columns disagree on the number of contacts");
-          }
-          for (std::size_t i = 0; i < n; ++i) {
-            Contact c;
-            c.point = Vec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
-            c.normal = Vec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
-            c.mu = mus[i];
-            c.link = static_cast<int>(links[i]);
-            c.frame = detail::matrix_from_rows(std::span<const double>(frames).subspan(9 * i, 9));
-            g.contacts.push_back(c);
-          }
-          store.insert_grasp(r);
-        } else if (name == "neighbor") {
-          store.insert_neighbour({row.integer(0), row.integer(1), row.integer(2), row.integer(3), row.real(4)});
-        } else if (name == "alignment") {
-          store.insert_alignment({row.integer(0), row.integer(1), row.integer(2), row.integer(3),
-                                  detail::pose_from_rows(row.array(4, std::nullopt, detail::pose_rows_shift, 12))});
-        } else if (name == "graspdb_meta") {
-          if (row.text(0) == "schema_version") {
-            if (row.text(1) != std::to_string(SqliteStore::schema_version)) {
-              row.fail(1, "schema version " + row.text(1) + "; this graspdb reads version " +
-                              std::to_string(SqliteStore::schema_version));
-            }
-          } else {
-            store.set_meta(row.text(0), row.text(1));
-          }
-        }
-      } catch (const Error& e) {
-        if (e.input() == f) throw;
-        row.fail_line(e.reason());
-      }
-      ++rows;
-    }
-    if (line_number == 0) detail::TextFields(f, 1, {}).fail_line("empty file: no header line");
-    report.rows.emplace_back(table.name, rows);
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error(file.string(), "", "missing or unreadable table file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    files.push_back({table.name, file.string(), s.str()});
   }
+  return files;
+}
+
+/// Imports CGDB text (every table's file, in any order) into `store`, which must be empty
+/// (no models, hands, sources, functions, grasps or jobs), keeping every id. Checks every
+/// value and every rule across rows (see the file comment) before it writes anything; all
+/// or nothing: on any `Error` the store is left as it was.
+inline CgdbTextReport import_cgdb_text(std::span<const CgdbTextFile> files, SqliteStore& store) {
+  detail::require_empty_store(store);
+  detail::ParsedCgdbText parsed;
+  CgdbTextReport report;
+  for (const detail::CgdbTable& table : detail::cgdb_tables()) {
+    const CgdbTextFile* file = nullptr;
+    for (const CgdbTextFile& f : files) {
+      if (f.table == table.name) file = &f;
+    }
+    if (!file) throw Error(std::string(table.name) + ".txt", "", "missing table file");
+    report.rows.emplace_back(table.name, detail::parse_table(table, file->source, file->content, parsed));
+  }
+  detail::CgdbCrossCheck(parsed).run();
+  detail::SqliteAtomic atomic(store.connection());
+  detail::insert_parsed(parsed, store);
   atomic.commit();
+  return report;
+}
+
+/// Imports the CGDB text in `dir` into `store` (see the overload on files).
+inline CgdbTextReport import_cgdb_text(const std::filesystem::path& dir, SqliteStore& store) {
+  const std::vector<CgdbTextFile> files = read_cgdb_text(dir);
+  return import_cgdb_text(files, store);
+}
+
+/// Imports the CGDB text in `dir` into the store file `db`: into a new store when `db` does
+/// not exist (built beside it and moved into place only on success, `create_store_file`),
+/// else into the existing store, which must be empty. On any `Error` `db` is left as it
+/// was: absent if it was absent.
+inline CgdbTextReport import_cgdb_text(const std::filesystem::path& dir,
+                                       const std::filesystem::path& db) {
+  const std::vector<CgdbTextFile> files = read_cgdb_text(dir);
+  CgdbTextReport report;
+  if (store_file_exists(db)) {
+    // Checked read-only first: a refused target is not even opened for writing.
+    detail::require_empty_store(SqliteStore::open(db, OpenMode::read_only));
+    SqliteStore store = SqliteStore::open(db, OpenMode::read_write);
+    report = import_cgdb_text(files, store);
+  } else {
+    create_store_file(db, [&](SqliteStore& store) { report = import_cgdb_text(files, store); });
+  }
   return report;
 }
 

@@ -12,12 +12,18 @@
 /// The output's own rows take part like an input's (merging into an existing store), and
 /// the result is rewritten in one transaction with ids renumbered deterministically by
 /// names, so a merge of shards equals a single build up to ids (`database_content_equal`).
+/// The result does not depend on the inputs' order: every id comes from the names, and of
+/// one job done in two inputs (equal but for its wall time) the shorter time is kept, so the
+/// exports of two merges of the same inputs are byte-identical. An input that is the output
+/// itself (the same file, by identity, not by spelling) is refused: a merge into itself
+/// would only renumber it.
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <span>
 #include <string>
+#include <system_error>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -25,6 +31,7 @@
 #include "graspdb/core/error.hpp"
 #include "graspdb/database/compare.hpp"
 #include "graspdb/database/detail/sqlite.hpp"
+#include "graspdb/database/new_store.hpp"
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 
@@ -92,7 +99,8 @@ struct ContentMerger {
         throw Error(file, "build_job " + key_text(k),
                     "conflicting rows: differs from the same job in " + job_origin.at(k));
       }
-      if (held.status == JobStatus::pending && v.status == JobStatus::done) {
+      if ((held.status == JobStatus::pending && v.status == JobStatus::done) ||
+          (held.status == v.status && v.seconds < held.seconds)) {
         held = v;
         job_origin[k] = file;
       }
@@ -120,6 +128,18 @@ struct ContentMerger {
     }
   }
 };
+
+// Throws when one of `inputs` is the file `output` (by identity: another spelling, a link).
+inline void refuse_merge_into_itself(std::span<const std::filesystem::path> inputs,
+                                     const std::filesystem::path& output) {
+  for (const std::filesystem::path& file : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(file, output, ec)) {
+      throw Error(file.string(), "",
+                  "is the merge's output " + output.string() + ": a store is not merged into itself");
+    }
+  }
+}
 
 }  // namespace detail
 
@@ -215,9 +235,10 @@ inline void write_content(SqliteStore& store, const StoreContent& content) {
 }
 
 /// Merges the stores in `inputs` (opened read-only) and `output`'s own content into
-/// `output` (see the file comment). Throws `Error` on an unreadable input or conflicting
-/// rows, leaving `output` unchanged.
+/// `output` (see the file comment). Throws `Error` on an unreadable input, an input that is
+/// `output`'s file, or conflicting rows, leaving `output` unchanged.
 inline MergeReport merge_stores(std::span<const std::filesystem::path> inputs, SqliteStore& output) {
+  detail::refuse_merge_into_itself(inputs, output.path());
   detail::ContentMerger merger;
   merger.add(read_content(output), output.path().string());
   for (const std::filesystem::path& file : inputs) {
@@ -228,6 +249,23 @@ inline MergeReport merge_stores(std::span<const std::filesystem::path> inputs, S
   MergeReport report;
   report.inputs = inputs.size();
   report.counts = output.counts();
+  return report;
+}
+
+/// Merges the stores in `inputs` into the store file `db`: an existing store takes part and
+/// is rewritten in one transaction; a new one is built beside `db` and moved into place only
+/// on success (`create_store_file`). On any `Error` `db` is left as it was: absent if it was
+/// absent.
+inline MergeReport merge_stores(std::span<const std::filesystem::path> inputs,
+                                const std::filesystem::path& db) {
+  detail::refuse_merge_into_itself(inputs, db);
+  if (store_file_exists(db)) {
+    SqliteStore output = SqliteStore::open(db, OpenMode::read_write);
+    return merge_stores(inputs, output);
+  }
+  for (const std::filesystem::path& file : inputs) SqliteStore::open(file, OpenMode::read_only);
+  MergeReport report;
+  create_store_file(db, [&](SqliteStore& output) { report = merge_stores(inputs, output); });
   return report;
 }
 

@@ -5,6 +5,7 @@
 /// joints and positions), doubles in their shortest round-trip form, and exact decimal
 /// rescaling (metres <-> millimetres) by shifting the decimal exponent of that form.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,71 @@
 #include "graspdb/core/types.hpp"
 
 namespace graspdb::detail {
+
+/// `text` quoted for an error message: at most `max_bytes` bytes of it between single
+/// quotes, every byte outside printable ASCII (and the backslash) as `\xNN`, and "..." with
+/// the full length when it was cut, so a corrupt field never puts raw binary on a terminal.
+inline std::string quoted_excerpt(std::string_view text, std::size_t max_bytes = 48) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out = "'";
+  const std::size_t shown = std::min(text.size(), max_bytes);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0xf];
+    }
+  }
+  out += '\'';
+  if (shown < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
+/// Why `text` is not printable UTF-8, or empty when it is: well-formed UTF-8 (no overlong
+/// forms, surrogates or code points past U+10FFFF) without control characters (C0, DEL,
+/// C1: U+0000-U+001F, U+007F-U+009F; so no NUL, tab or line break).
+inline std::string printable_utf8_problem(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    std::uint32_t code = lead;
+    std::size_t length = 1;
+    if (lead >= 0xc2 && lead <= 0xdf) {
+      length = 2;
+      code = lead & 0x1fu;
+    } else if (lead >= 0xe0 && lead <= 0xef) {
+      length = 3;
+      code = lead & 0x0fu;
+    } else if (lead >= 0xf0 && lead <= 0xf4) {
+      length = 4;
+      code = lead & 0x07u;
+    } else if (lead >= 0x80) {
+      return "invalid UTF-8 at byte " + std::to_string(i);
+    }
+    if (i + length > text.size()) return "truncated UTF-8 sequence at byte " + std::to_string(i);
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto c = static_cast<unsigned char>(text[i + k]);
+      if ((c & 0xc0u) != 0x80u) return "invalid UTF-8 at byte " + std::to_string(i);
+      code = (code << 6) | (c & 0x3fu);
+    }
+    const bool overlong = (length == 3 && code < 0x800) || (length == 4 && code < 0x10000);
+    if (overlong || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) {
+      return "invalid UTF-8 at byte " + std::to_string(i);
+    }
+    if (code < 0x20 || (code >= 0x7f && code <= 0x9f)) {
+      static constexpr char hex[] = "0123456789ABCDEF";
+      std::string reason = "holds the control character U+00";
+      reason += hex[code >> 4];
+      reason += hex[code & 0xf];
+      return reason + " at byte " + std::to_string(i);
+    }
+    i += length;
+  }
+  return {};
+}
 
 /// Parses all of `text` as a double (std::from_chars: no leading '+', no spaces).
 inline std::optional<double> parse_double(std::string_view text) noexcept {
