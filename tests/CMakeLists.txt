@@ -72,9 +72,17 @@ endif()
 
 # Every public header compiles on its own: one translation unit per header, checked with
 # -fsyntax-only (tests/support/syntax_only.sh: parsing and template checking, no code), so a
-# missing include fails the build. A sanitizer build has nothing to add to that check and
-# skips it.
-if(NOT GRASPDB_SANITIZE)
+# missing include fails the build. Which compiler checks is immaterial to what it proves, and
+# clang's front end does it in half GCC's time (database/builder.hpp: 17 s against 34 s), so by
+# default only a clang build checks; CI's clang sanitizer build does.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(graspdb_check_headers_default ON)
+else()
+  set(graspdb_check_headers_default OFF)
+endif()
+option(GRASPDB_CHECK_STANDALONE_HEADERS "Check that every public header compiles on its own"
+       ${graspdb_check_headers_default})
+if(GRASPDB_CHECK_STANDALONE_HEADERS)
   file(GLOB_RECURSE GRASPDB_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/graspdb/*.hpp)
   set(header_units)
