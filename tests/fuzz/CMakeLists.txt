@@ -1,4 +1,5 @@
-# libFuzzer targets, one per mesh reader: fuzz_<file stem>. Needs clang with compiler-rt.
+# libFuzzer targets, one per reader (the mesh formats, the CGDB text): fuzz_<format>, seeded
+# from corpus/<format>/. Needs clang with compiler-rt.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GRASPDB_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
