@@ -4,6 +4,10 @@
 // the build FILE holds (database/builder.hpp). Progress on stderr: a progress bar with counts,
 // rate and ETA when stderr is a terminal, one log line per finished job otherwise.
 //
+// One build at a time per database: a second build into a file another build is using exits at
+// once with status 1 and one line naming the holder ("in use by another build (pid N on HOST
+// since TIME)"). A hand or scale listed twice is a usage error (status 2).
+//
 // Signals: SIGINT or SIGTERM stops taking jobs, lets the running ones finish and commit, closes
 // the database and exits with status 130; a second signal exits at once (the running jobs stay
 // pending: the database is consistent at every moment). Run the same command again to resume.
@@ -11,7 +15,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -133,12 +139,25 @@ int run_build(const Words& words) {
 
   BuildOptions options;
   options.models = *models;
-  if (auto hands = args.list("--hands")) options.hands = std::move(*hands);
+  if (auto hands = args.list("--hands")) {
+    for (std::size_t i = 0; i < hands->size(); ++i) {
+      if (std::find(hands->begin(), hands->begin() + static_cast<std::ptrdiff_t>(i), (*hands)[i]) !=
+          hands->begin() + static_cast<std::ptrdiff_t>(i)) {
+        throw UsageError("--hands lists '" + (*hands)[i] + "' twice");
+      }
+    }
+    options.hands = std::move(*hands);
+  }
   if (auto scales = args.number_list("--scales")) {
-    for (const double scale : *scales) {
+    for (std::size_t i = 0; i < scales->size(); ++i) {
+      const double scale = (*scales)[i];
       if (!(scale > 0.0)) {
         throw UsageError("--scales takes comma-separated positive numbers, got '" +
                          scale_text(scale) + "'");
+      }
+      if (std::find(scales->begin(), scales->begin() + static_cast<std::ptrdiff_t>(i), scale) !=
+          scales->begin() + static_cast<std::ptrdiff_t>(i)) {
+        throw UsageError("--scales lists " + scale_text(scale) + " twice");
       }
     }
     options.scales = std::move(*scales);

@@ -18,6 +18,7 @@ int run_eigengrasp(const Words& words);
 int run_generate(const Words& words);
 int run_descriptor(const Words& words);
 int run_stats(const Words& words);
+int run_check(const Words& words);
 int run_export(const Words& words);
 int run_import(const Words& words);
 int run_merge(const Words& words);

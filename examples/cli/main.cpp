@@ -74,8 +74,13 @@ constexpr Subcommand subcommands[] = {
      "The 3D Zernike descriptor of a mesh (121 values at order 20).", graspdb::cli::run_descriptor},
     {"stats", "stats --db FILE [--json]",
      "A database's models, scaled models, hands and grasps per hand (the paper's Table I), "
-     "jobs done and pending.",
+     "jobs done and pending; exit 1 with a warning when SQLite finds the file damaged.",
      graspdb::cli::run_stats},
+    {"check", "check --db FILE [--json]",
+     "Checks a database against everything it promises: SQLite's integrity check, the schema, "
+     "every row and build job invariant, and each done job's content digest, so a changed "
+     "stored value is found and its job named. Exit 0 when sound, 1 listing each problem.",
+     graspdb::cli::run_check},
     {"export", "export --db FILE --out DIR [--json]",
      "Writes a database as CGDB flat text, one file per table (millimetres, w x y z).",
      graspdb::cli::run_export},

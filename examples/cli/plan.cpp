@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -50,6 +51,35 @@ std::optional<OriginalModelRecord> model_of_file(const SqliteStore& store, const
   return std::nullopt;
 }
 
+/// Throws `Error` naming the database's hands when it has no hand `hand` (a registered hand
+/// the database was not built for would find no grasps to transfer).
+void check_hand_is_stored(const SqliteStore& store, const std::string& hand) {
+  if (store.hand_id(hand)) return;
+  std::string hands;
+  for (const HandRecord& h : store.hands()) hands += (hands.empty() ? "" : ", ") + h.name;
+  throw Error(store.path().string(), "--hand " + hand,
+              "the database holds no grasps of hand '" + hand + "' (its hands: " +
+                  (hands.empty() ? std::string("none") : hands) + ")");
+}
+
+/// Throws `Error` listing the database's classes when none of `classes` (a label, finest
+/// first) is a class of any of its models: the class policy would find no neighbour.
+void check_classes_are_stored(const StoreGraspSource& source, const std::string& db,
+                              const std::vector<std::string>& classes) {
+  std::set<std::string> known;
+  for (const SourceModel& m : source.models()) known.insert(m.label.begin(), m.label.end());
+  for (const std::string& c : classes) {
+    if (known.count(c)) return;
+  }
+  std::string listed;
+  for (const std::string& c : known) listed += (listed.empty() ? "" : ", ") + c;
+  std::string given;
+  for (const std::string& c : classes) given += (given.empty() ? "" : ",") + c;
+  throw Error(db, "--class " + given,
+              "no model of the database has " + std::string(classes.size() > 1 ? "any of these classes" : "this class") +
+                  " (its classes: " + (listed.empty() ? std::string("none, the models are unlabelled") : listed) + ")");
+}
+
 }  // namespace
 
 int run_plan(const Words& words) {
@@ -81,6 +111,7 @@ int run_plan(const Words& words) {
   if (!is_hand_name(*hand_name)) with_hand(*hand_name, [](const auto&) { return 0; });  // names the known hands
 
   const SqliteStore store = SqliteStore::open(*db, OpenMode::read_only);
+  check_hand_is_stored(store, *hand_name);
   const StoreGraspSource source(store);
   const std::optional<OriginalModelRecord> known = model_of_file(store, path);
   const TriMesh file_mesh = load_mesh(path);
@@ -94,6 +125,7 @@ int run_plan(const Words& words) {
   NeighbourQuery query;
   query.approximate_radius = object.approximate_radius();
   if (auto c = args.list("--class")) {
+    check_classes_are_stored(source, *db, *c);
     query.label = std::move(*c);
   } else if (known) {
     query.label = known->label;

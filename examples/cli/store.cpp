@@ -1,5 +1,6 @@
 // The database subcommands over a store file:
 //   graspdb stats --db FILE [--json]          the paper's Table I and the build's progress
+//                                             (exit 1 with a warning when SQLite finds damage)
 //   graspdb export --db FILE --out DIR        CGDB flat text (millimetres, w x y z)
 //   graspdb import DIR --db FILE              CGDB flat text into a new (empty) store, all or nothing
 //   graspdb merge SHARD... --db FILE          combine shard stores, refusing conflicting rows
@@ -36,18 +37,37 @@ int run_stats(const Words& words) {
   args.expect_positionals(0);
   const std::filesystem::path db = db_argument(args);
   const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
-  const SqliteStore::Counts c = store.counts();
+  // SQLite reads every page (quick_check): opening alone reads only the header and schema.
+  const std::vector<std::string> damage = store.damage();
+  const std::string damaged = damage.empty() ? std::string()
+                                             : db.string() + " is damaged: " + damage.front() +
+                                                   " (" + std::to_string(damage.size()) +
+                                                   " finding(s) of SQLite's quick_check; graspdb check --db " +
+                                                   db.string() + " lists every problem)";
+  SqliteStore::Counts c;
+  try {
+    c = store.counts();
+  } catch (const Error&) {
+    if (damage.empty()) throw;
+    throw Error(db.string(), "", "damaged: " + damage.front() + "; graspdb check --db " +
+                                     db.string() + " lists every problem");
+  }
   if (args.json()) {
     JsonWriter json;
     json.begin_object();
-    json.field("db", db.string());
+    json.field("db", db.string()).field("damaged", !damage.empty());
+    json.key("damage").begin_array();
+    for (const std::string& line : damage) json.value(line);
+    json.end_array();
     counts_json(json, c);
     json.end_object();
     std::printf("%s\n", json.str().c_str());
   } else {
     print_counts(c, db.string());
   }
-  return 0;
+  if (damage.empty()) return 0;
+  std::fprintf(stderr, "graspdb stats: warning: %s\n", damaged.c_str());
+  return 1;
 }
 
 int run_export(const Words& words) {

@@ -1,7 +1,9 @@
 // Specification of crash safety, through the real `graspdb build` process: killed with
 // SIGKILL after its first jobs, the database holds exactly the grasps of its done jobs and
 // none of the others'; run again it finishes with the content of an uninterrupted build (same
-// grasps, no duplicates). SIGINT stops it cleanly with exit status 130, and it resumes the same.
+// grasps, no duplicates; the killed build's lock file does not block it). SIGINT stops it
+// cleanly with exit status 130, and it resumes the same. A build into a file another build
+// holds exits at once with status 1 and one line naming the holder.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -11,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <fstream>
@@ -19,6 +22,7 @@
 #include <thread>
 
 #include "builder_support.hpp"
+#include "graspdb/database/detail/build_lock.hpp"
 
 extern char** environ;
 
@@ -153,6 +157,8 @@ TEST_F(Resume, AfterSigkillTheBuildResumesToTheContentOfAnUninterruptedOne) {
   const int status = wait_for(child);
   ASSERT_TRUE(WIFSIGNALED(status)) << read_text(dir_->path() / "killed.log");
   EXPECT_EQ(WTERMSIG(status), SIGKILL);
+  // The killed build's lock file stays behind, unlocked: it must not block the next build.
+  EXPECT_TRUE(fs::exists(db.string() + ".lock"));
   const std::int64_t done = done_jobs(db);
   EXPECT_GE(done, seen);
   ASSERT_LT(done, static_cast<std::int64_t>(total_jobs)) << "the build finished before it was killed";
@@ -167,6 +173,7 @@ TEST_F(Resume, AfterSigkillTheBuildResumesToTheContentOfAnUninterruptedOne) {
             std::string::npos)
       << log;
   expect_consistent(db);
+  EXPECT_FALSE(fs::exists(db.string() + ".lock"));
   const auto store = SqliteStore::open(db, OpenMode::read_only);
   const Content content = content_of(store);
   EXPECT_EQ(content.jobs, reference_->jobs);
@@ -195,6 +202,33 @@ TEST_F(Resume, SigintStopsCleanlyWithStatus130AndTheBuildResumes) {
   const int resumed = wait_for(again);
   ASSERT_TRUE(WIFEXITED(resumed) && WEXITSTATUS(resumed) == 0)
       << read_text(dir_->path() / "interrupted_resumed.log");
+  const auto store = SqliteStore::open(db, OpenMode::read_only);
+  EXPECT_EQ(content_of(store), *reference_);
+}
+
+TEST_F(Resume, ABuildIntoAFileAnotherBuildHoldsExitsAtOnceWithOneLineNamingIt) {
+  const fs::path models = dir_->path() / "models";
+  const fs::path db = dir_->path() / "held.sqlite";
+  const fs::path log = dir_->path() / "held.log";
+  {
+    const detail::BuildLock holder(db);  // this process plays the first build
+    const pid_t second = start_build(models, db, log);
+    ASSERT_GT(second, 0);
+    const int status = wait_for(second);
+    const std::string text = read_text(log);
+    ASSERT_TRUE(WIFEXITED(status)) << text;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << text;
+    const std::string expected = "graspdb build: " + db.string() + ": in use by another build (pid " +
+                                 std::to_string(getpid()) + " on ";
+    EXPECT_EQ(text.find(expected), 0u) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_EQ(done_jobs(db), 0);
+  }
+  // Released, the same command builds.
+  const pid_t again = start_build(models, db, log);
+  ASSERT_GT(again, 0);
+  const int status = wait_for(again);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(log);
   const auto store = SqliteStore::open(db, OpenMode::read_only);
   EXPECT_EQ(content_of(store), *reference_);
 }

@@ -109,7 +109,7 @@ TEST(SqliteStore, EveryOtherRecordTypeRoundTrips) {
   store.set_meta("model_root", "/data/models2");
   EXPECT_EQ(store.meta("model_root"), "/data/models2");
   EXPECT_FALSE(store.meta("nothing").has_value());
-  EXPECT_EQ(store.meta("schema_version"), "1");
+  EXPECT_EQ(store.meta("schema_version"), std::to_string(SqliteStore::schema_version));
 }
 
 TEST(SqliteStore, NeighboursComeNearestFirstUpToTheLimitAndReplaceAtomically) {

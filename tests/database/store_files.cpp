@@ -5,11 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "graspdb/database/sqlite_store.hpp"
 #include "store_support.hpp"
@@ -135,9 +141,9 @@ TEST(StoreFiles, AnSqliteDatabaseOfAnotherApplicationIsRefused) {
 TEST(StoreFiles, AStoreOfAnotherSchemaVersionIsRefused) {
   TempDir dir("files");
   const auto file = real_store(dir);
-  raw_sql(file, "PRAGMA user_version = 2;");
+  raw_sql(file, "PRAGMA user_version = 99;");
   for (OpenMode mode : {OpenMode::read_only, OpenMode::read_write, OpenMode::create}) {
-    expect_refused(file, mode, "schema version 2");
+    expect_refused(file, mode, "schema version 99; this graspdb reads versions 1 to 2");
   }
 }
 
@@ -150,6 +156,110 @@ TEST(StoreFiles, AStoreMissingATableOrItsMetaVersionIsRefused) {
   expect_refused(file, OpenMode::read_only, "schema_version");
   raw_sql(copy, "PRAGMA foreign_keys = OFF; DROP TABLE alignment;");
   expect_refused(copy, OpenMode::read_only, "alignment");
+}
+
+TEST(StoreFiles, AStoreWithoutOneOfItsTriggersIsRefused) {
+  TempDir dir("files");
+  const auto file = real_store(dir);
+  raw_sql(file, "DROP TRIGGER grasp_beyond_its_job;");
+  expect_refused(file, OpenMode::read_only, "without its trigger 'grasp_beyond_its_job' (damaged)");
+}
+
+/// The files in `dir` by name.
+std::vector<std::string> listing(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// Bytes 18 and 19 of the SQLite header: 1 1 in rollback-journal mode, 2 2 in WAL mode.
+std::pair<int, int> journal_versions(const std::filesystem::path& file) {
+  const std::string bytes = bytes_of(file);
+  return {static_cast<unsigned char>(bytes.at(18)), static_cast<unsigned char>(bytes.at(19))};
+}
+
+TEST(StoreFiles, AClosedWriterLeavesTheFileInRollbackModeWithNothingBesideIt) {
+  TempDir dir("files");
+  const auto file = real_store(dir);
+  EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"real.sqlite"});
+  EXPECT_EQ(journal_versions(file), std::make_pair(1, 1));
+  {
+    SqliteStore store = SqliteStore::open(file, OpenMode::read_write);
+    EXPECT_EQ(journal_versions(file), std::make_pair(2, 2)) << "a writer runs in WAL mode";
+    store.ensure_hand("barrett-metal");
+  }
+  EXPECT_EQ(journal_versions(file), std::make_pair(1, 1));
+  EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"real.sqlite"});
+  EXPECT_TRUE(SqliteStore::open(file, OpenMode::read_only).hand_id("barrett-metal").has_value());
+}
+
+TEST(StoreFiles, AReadOnlyOpenWritesNothing) {
+  TempDir dir("files");
+  const auto file = real_store(dir);
+  const std::string before = bytes_of(file);
+  {
+    const SqliteStore store = SqliteStore::open(file, OpenMode::read_only);
+    EXPECT_EQ(store.all_grasps().size(), 4u * 2 * 2 * 5);
+    EXPECT_TRUE(store.damage().empty());
+    EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"real.sqlite"});
+  }
+  EXPECT_EQ(listing(dir.path()), std::vector<std::string>{"real.sqlite"});
+  EXPECT_EQ(bytes_of(file), before);
+}
+
+/// In a child process without write permission (root drops to nobody, for whom permissions
+/// apply), opens `file` read-only and counts its grasps; the child's exit status: 0 when
+/// `grasps` were read, 1 on a wrong count, 2 on an error, 77 when it cannot drop root.
+int grasps_read_without_write_access(const std::filesystem::path& file, std::size_t grasps) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(77);
+    try {
+      const SqliteStore store = SqliteStore::open(file, OpenMode::read_only);
+      _exit(store.all_grasps().size() == grasps ? 0 : 1);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      _exit(2);
+    }
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(StoreFiles, AStoreReadsFromAReadOnlyDirectoryInRollbackOrWalMode) {
+  TempDir dir("files");
+  const auto media = dir / "media";
+  std::filesystem::create_directories(media);
+  const auto rollback = media / "rollback.sqlite";
+  const auto wal = media / "wal.sqlite";
+  {
+    SqliteStore store = SqliteStore::open(rollback, OpenMode::create);
+    test::fill_store(store, 2, 3, 12);
+  }
+  std::filesystem::copy_file(rollback, wal);
+  // An older graspdb (or a killed build, checkpointed since) left the file in WAL mode.
+  raw_sql(wal, "PRAGMA journal_mode = WAL;");
+  ASSERT_EQ(journal_versions(wal), std::make_pair(2, 2));
+  ASSERT_EQ(listing(media), (std::vector<std::string>{"rollback.sqlite", "wal.sqlite"}));
+  using std::filesystem::perms;
+  std::filesystem::permissions(dir.path(), perms::owner_all | perms::group_read | perms::group_exec |
+                                               perms::others_read | perms::others_exec);
+  for (const auto& f : {rollback, wal}) {
+    std::filesystem::permissions(f, perms::owner_read | perms::group_read | perms::others_read);
+  }
+  std::filesystem::permissions(media, perms::owner_read | perms::owner_exec | perms::group_read |
+                                          perms::group_exec | perms::others_read | perms::others_exec);
+  const int from_rollback = grasps_read_without_write_access(rollback, 2u * 2 * 2 * 3);
+  const int from_wal = grasps_read_without_write_access(wal, 2u * 2 * 2 * 3);
+  std::filesystem::permissions(media, perms::owner_all);
+  if (from_rollback == 77) GTEST_SKIP() << "cannot drop root to test without write access";
+  EXPECT_EQ(from_rollback, 0);
+  EXPECT_EQ(from_wal, 0);
+  EXPECT_EQ(listing(media), (std::vector<std::string>{"rollback.sqlite", "wal.sqlite"}));
 }
 
 }  // namespace

@@ -1,8 +1,12 @@
 #pragma once
 // Fixtures for the store tests: random records with every field set (awkward doubles
-// included: tiny, huge, negative zero, subnormal), and a small filled store.
+// included: tiny, huge, negative zero, subnormal), a small filled store, and SQL run on a
+// plain SQLite connection, as any other writer would (to tamper with a file, or to turn a
+// store into a version-1 store).
 
 #include <gtest/gtest.h>
+
+#include <sqlite3.h>
 
 #include <cmath>
 #include <cstdint>
@@ -157,6 +161,38 @@ inline void fill_store(SqliteStore& store, int models, int grasps_per_job, std::
   }
   store.set_meta("model_root", "/models");
   store.set_meta("seed", "7");
+}
+
+/// Runs `sql` on a plain SQLite connection to `file` (no graspdb code involved); returns
+/// SQLite's error message, empty on success.
+inline std::string execute_sql(const std::filesystem::path& file, const std::string& sql) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open(file.string().c_str(), &db) != SQLITE_OK) {
+    const std::string message = sqlite3_errmsg(db);
+    sqlite3_close(db);
+    return message.empty() ? "cannot open" : message;
+  }
+  char* error = nullptr;
+  std::string message;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    message = error ? error : "failed";
+  }
+  sqlite3_free(error);
+  sqlite3_close(db);
+  return message;
+}
+
+/// Turns the (closed) version-2 store `file` into the version-1 store an older graspdb wrote:
+/// no job digests, no triggers.
+inline void make_version_one(const std::filesystem::path& file) {
+  std::string sql = "BEGIN;";
+  for (std::string_view trigger : detail::store_trigger_names) {
+    sql += "DROP TRIGGER " + std::string(trigger) + ";";
+  }
+  sql += "ALTER TABLE build_job DROP COLUMN build_job_digest; PRAGMA user_version = 1; "
+         "UPDATE graspdb_meta SET graspdb_meta_value = '1' WHERE graspdb_meta_key = "
+         "'schema_version'; COMMIT;";
+  ASSERT_EQ(execute_sql(file, sql), "");
 }
 
 }  // namespace graspdb::test

@@ -24,7 +24,14 @@
 ///   job, which commits the grasps and the done mark in one transaction. A build killed at any
 ///   moment (SIGKILL included) therefore loses at most the jobs started and not yet committed
 ///   (running, or finished and waiting for a job before them), which stay pending and run again
-///   on the next call; no grasp is lost or stored twice.
+///   on the next call; no grasp is lost or stored twice (the schema itself refuses a second
+///   copy, `SqliteStore`'s triggers). A pending job that already has grasps (a file written by
+///   something else) makes the build refuse, naming the job, before any job runs.
+///
+/// One build at a time: a call holds an exclusive lock on the store (`flock` on the sidecar
+/// file `<store>.lock`, released with the process, so a killed build leaves no stale lock) for
+/// its whole run; a second build into the same file throws at once, "in use by another build
+/// (pid N on HOST since TIME)", before it reads or writes anything.
 ///
 /// Stopping: when `observer.stop_requested()` turns true, no further job starts; the running
 /// jobs finish and are committed, then the call returns with `interrupted` set (a running
@@ -44,6 +51,7 @@
 #include <vector>
 
 #include "graspdb/database/build_options.hpp"
+#include "graspdb/database/detail/build_lock.hpp"
 #include "graspdb/database/detail/build_preparation.hpp"
 #include "graspdb/database/detail/build_run.hpp"
 #include "graspdb/database/prepared_model.hpp"
@@ -53,16 +61,19 @@
 namespace graspdb {
 
 /// Builds or resumes the database in `store` (see the file comment). Throws `Error` for
-/// invalid options, a models directory with a problem (`read_model_directory`, `prepare_model`), a
-/// store built with other settings or from another directory, or a job whose planner fails
+/// invalid options, a store another build is using, a models directory with a problem
+/// (`read_model_directory`, `prepare_model`), a store built with other settings or from
+/// another directory or holding a pending job with grasps, or a job whose planner fails
 /// (after the running jobs end; the jobs before it in job order are committed, none after).
 inline BuildSummary build_database(const BuildOptions& options, SqliteStore& store,
                                    BuildObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   check_build_options(options);
+  const detail::BuildLock lock(store.path());
   const std::vector<ModelFile> files = read_model_directory(options.models);
   const std::string root = std::filesystem::absolute(options.models).lexically_normal().string();
   const bool first = detail::check_first_run_or_resume(store, options, root);
+  detail::check_no_pending_job_has_grasps(store);
   // Descriptors are needed for the neighbour table only, on the first run.
   const std::vector<PreparedModel> models =
       detail::prepare_models(files, options.scales, first, options.range, options.threads);

@@ -46,6 +46,8 @@ class JobDigest {
     append_double(text, value == 0.0 ? 0.0 : value);
     add_column(text);
   }
+  /// Adds a whole grasp as the store writes it (its columns, then `end_grasp`).
+  void add_grasp(const Grasp& g);
   /// Ends the current grasp.
   void end_grasp() noexcept {
     mix("\n");
@@ -125,23 +127,25 @@ constexpr bool is_real_grasp_column(std::size_t i) noexcept { return i >= 5 && i
 
 }  // namespace detail
 
+inline void JobDigest::add_grasp(const Grasp& g) {
+  const auto texts = detail::grasp_column_texts(g);
+  const double reals[3] = {g.epsilon, g.volume, g.energy};
+  for (std::size_t i = 0; i < grasp_value_columns; ++i) {
+    if (detail::is_real_grasp_column(i)) {
+      add_column(reals[i - 5]);
+    } else {
+      add_column(texts[i]);
+    }
+  }
+  end_grasp();
+}
+
 /// The digest of a job whose grasps are `grasps`, in the order they are (or will be) stored,
 /// as the store writes them (see the file comment). Equal to the digest the store computes
 /// from the rows it holds, as long as nobody changed them.
 inline std::string job_digest(std::span<const Grasp> grasps) {
   JobDigest digest;
-  for (const Grasp& g : grasps) {
-    const auto texts = detail::grasp_column_texts(g);
-    const double reals[3] = {g.epsilon, g.volume, g.energy};
-    for (std::size_t i = 0; i < grasp_value_columns; ++i) {
-      if (detail::is_real_grasp_column(i)) {
-        digest.add_column(reals[i - 5]);
-      } else {
-        digest.add_column(texts[i]);
-      }
-    }
-    digest.end_grasp();
-  }
+  for (const Grasp& g : grasps) digest.add_grasp(g);
   return digest.text();
 }
 

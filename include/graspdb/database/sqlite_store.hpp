@@ -18,10 +18,25 @@
 /// modifying it, a missing file (unless `OpenMode::create`), a file that is not SQLite, a
 /// truncated or corrupt SQLite file, an SQLite database that is not a graspdb store (another
 /// `application_id` or foreign tables), and a graspdb store of another schema version
-/// (`PRAGMA user_version`, also in `graspdb_meta`). A writable store runs in WAL mode with
-/// `synchronous = NORMAL`: a committed transaction survives the process being killed at any
-/// moment (SIGKILL), though not necessarily a power cut. Foreign keys are enforced; a busy
-/// database is retried for 5 s, so a reader next to a running build works.
+/// (`PRAGMA user_version`, also in `graspdb_meta`) or without its tables or triggers. Only
+/// the header and the schema are read on opening: `damage()` asks SQLite to read the rest,
+/// and `graspdb check` (`database/store_check.hpp`) checks every invariant and job digest.
+///
+/// Versions: schema version 2 keeps a content digest per done job (`build_job_digest`,
+/// `database/job_digest.hpp`) and holds the job rules in triggers (see `store_triggers`: a
+/// pending job has no grasps; a job is marked done before its grasps, in one transaction, and
+/// holds at most the grasps it counts), so no writer stores a job's grasps twice. A version-1
+/// store opens read-only as it is; opened for writing it is migrated in place, in one
+/// transaction (the digests of its done jobs computed from its grasps as they are then).
+///
+/// Journal: a writable store runs in WAL mode with `synchronous = NORMAL`: a committed
+/// transaction survives the process being killed at any moment (SIGKILL), though not
+/// necessarily a power cut; a busy database is retried for 5 s, so a reader next to a running
+/// build works. Closing the last connection of a writable store switches the file back to
+/// the rollback journal (no `-wal` or `-shm` file remains), and a read-only open writes
+/// nothing beside the file (`mode=ro`), so a finished store reads from read-only media; a
+/// store still in WAL mode (killed writer, older graspdb) reads there too unless its log
+/// holds commits not yet in the file. Foreign keys are enforced.
 ///
 /// Thread safety: one connection per store object; a store is used from one thread at a
 /// time (const queries too: they use the cached prepared statements). Open one store per
@@ -47,6 +62,7 @@
 #include "graspdb/database/detail/field_text.hpp"
 #include "graspdb/database/detail/sqlite.hpp"
 #include "graspdb/database/detail/sqlite_schema.hpp"
+#include "graspdb/database/job_digest.hpp"
 #include "graspdb/database/records.hpp"
 
 namespace graspdb {
@@ -114,8 +130,10 @@ class SqliteStore {
     std::vector<std::pair<std::string, std::int64_t>> grasps_per_hand;
   };
 
-  /// The schema version this graspdb reads and writes (`PRAGMA user_version`).
+  /// The schema version this graspdb writes (`PRAGMA user_version`).
   static constexpr int schema_version = detail::store_schema_version;
+  /// The oldest schema version it opens (read-only as it is, migrated when opened for writing).
+  static constexpr int oldest_schema_version = detail::oldest_store_schema_version;
 
   /// Opens (or with `OpenMode::create` creates) the store in `file`. Throws `Error` naming
   /// the file and the reason for a missing, foreign, truncated, corrupt or other-version file.
@@ -201,8 +219,19 @@ class SqliteStore {
   }
 
   /// Inserts a grasp. Its scaled model, hand and source must exist; `grasp.hand` must be
-  /// empty or the hand's name.
+  /// empty or the hand's name. A grasp of a build job is refused unless the job is done and
+  /// holds fewer grasps than it counts (the schema's rule); the grasp that completes a done job
+  /// without a digest (an importer's or a merge's, which write the job first) stores it.
   std::int64_t insert_grasp(const GraspRecord& r) {
+    detail::SqliteAtomic atomic(*c_);
+    const std::int64_t id = insert_grasp_row(r);
+    digest_if_complete(r.scaled_model_id, r.hand_id);
+    atomic.commit();
+    return id;
+  }
+
+ private:
+  std::int64_t insert_grasp_row(const GraspRecord& r) {
     const std::optional<std::string> hand = hand_name(r.hand_id);
     if (hand && !r.grasp.hand.empty() && r.grasp.hand != *hand) {
       throw Error(path().string(), "grasp of hand " + std::to_string(r.hand_id),
@@ -215,6 +244,22 @@ class SqliteStore {
     q.run();
     return sqlite3_last_insert_rowid(c_->db());
   }
+
+  /// Stores the digest of the done job of (scaled model, hand) when it has none and holds
+  /// every grasp it counts.
+  void digest_if_complete(std::int64_t scaled_model_id, std::int64_t hand_id) {
+    const std::optional<BuildJobRecord> j = job(scaled_model_id, hand_id);
+    if (!j || j->status != JobStatus::done || stored_job_digest(j->id)) return;
+    {
+      detail::SqliteQuery n(*c_, detail::sql::count_grasps_of);
+      n.bind(scaled_model_id).bind(hand_id);
+      if (!n.step() || n.integer(0) != j->grasps) return;
+    }
+    detail::SqliteQuery q(*c_, detail::sql::set_job_digest);
+    q.bind(detail::stored_rows_digest(*c_, j->id)).bind(j->id).run();
+  }
+
+ public:
 
   /// Inserts a distance function row (name unique).
   std::int64_t insert_distance_function(const DistanceFunctionRecord& r) {
@@ -282,19 +327,27 @@ class SqliteStore {
     return sqlite3_last_insert_rowid(c_->db());
   }
 
-  /// Inserts a build job (usually pending); unique per (scaled model, hand).
+  /// Inserts a build job (usually pending); unique per (scaled model, hand). The schema
+  /// refuses a pending job whose scaled model and hand have grasps, and a done one counting
+  /// fewer than they have; a done job whose grasps are all there gets its digest at once, else
+  /// when its last grasp is inserted (`insert_grasp`).
   std::int64_t insert_job(const BuildJobRecord& r) {
+    detail::SqliteAtomic atomic(*c_);
     detail::SqliteQuery q(*c_, detail::sql::insert_job);
     bind_id(q, r.id).bind(r.scaled_model_id).bind(r.hand_id).bind(detail::status_text(r.status));
     q.bind(static_cast<std::int64_t>(r.seed)).bind(r.seconds).bind(r.grasps).bind(r.evaluations);
     q.run();
-    return sqlite3_last_insert_rowid(c_->db());
+    const std::int64_t id = sqlite3_last_insert_rowid(c_->db());
+    digest_if_complete(r.scaled_model_id, r.hand_id);
+    atomic.commit();
+    return id;
   }
 
   /// Stores a finished job's grasps and marks it done, in one transaction: either all of it
-  /// is committed or nothing (a failing grasp leaves the job pending with no grasps). Each
-  /// grasp's scaled model and hand ids must be 0 (filled in from the job) or the job's.
-  /// Throws when the job does not exist or is already done.
+  /// is committed or nothing (a failing grasp leaves the job pending with no grasps). The done
+  /// mark, with the grasps' count and digest (`job_digest`), comes first and the grasps after
+  /// it, as the schema demands. Each grasp's scaled model and hand ids must be 0 (filled in
+  /// from the job) or the job's. Throws when the job does not exist or is already done.
   void complete_job(std::int64_t job_id, double seconds, std::int64_t evaluations,
                     std::span<const GraspRecord> grasps) {
     detail::SqliteAtomic atomic(*c_);
@@ -312,20 +365,24 @@ class SqliteStore {
       scaled_model_id = q.integer(1);
       hand = q.integer(2);
     }
-    for (GraspRecord g : grasps) {
+    JobDigest digest;
+    for (const GraspRecord& g : grasps) {
       if ((g.scaled_model_id != 0 && g.scaled_model_id != scaled_model_id) ||
           (g.hand_id != 0 && g.hand_id != hand)) {
         throw Error(path().string(), "build job " + std::to_string(job_id),
                     "a grasp belongs to another scaled model or hand than the job");
       }
-      g.scaled_model_id = scaled_model_id;
-      g.hand_id = hand;
-      insert_grasp(g);
+      digest.add_grasp(g.grasp);
     }
     {
       detail::SqliteQuery q(*c_, detail::sql::complete_job);
       q.bind(seconds).bind(static_cast<std::int64_t>(grasps.size())).bind(evaluations);
-      q.bind(job_id).run();
+      q.bind(digest.text()).bind(job_id).run();
+    }
+    for (GraspRecord g : grasps) {
+      g.scaled_model_id = scaled_model_id;
+      g.hand_id = hand;
+      insert_grasp_row(g);
     }
     atomic.commit();
   }
@@ -500,6 +557,60 @@ class SqliteStore {
     q.bind(scaled_model_id).bind(hand_id);
     if (!q.step()) return std::nullopt;
     return read_job(q);
+  }
+
+  /// The digest stored with done job `job_id` when its grasps were stored; nullopt for a
+  /// pending job, one stored without (a version-1 store) or a missing job.
+  std::optional<std::string> stored_job_digest(std::int64_t job_id) const {
+    if (file_schema_version() < 2) return std::nullopt;
+    detail::SqliteQuery q(*c_, detail::sql::job_digest_of);
+    q.bind(job_id);
+    if (!q.step() || q.type(0) == SQLITE_NULL) return std::nullopt;
+    return q.text(0);
+  }
+
+  /// The digest of job `job_id`'s grasps as the store holds them now (`database/
+  /// job_digest.hpp`); it equals `stored_job_digest` unless a grasp changed since.
+  std::string computed_job_digest(std::int64_t job_id) const {
+    return detail::stored_rows_digest(*c_, job_id);
+  }
+
+  /// The pending jobs that have grasps stored (none in a version-2 store: the schema refuses
+  /// that state), with their number of grasps, by job id.
+  std::vector<std::pair<std::int64_t, std::int64_t>> pending_jobs_with_grasps() const {
+    std::vector<std::pair<std::int64_t, std::int64_t>> out;
+    detail::SqliteQuery q(*c_, detail::sql::pending_jobs_with_grasps);
+    while (q.step()) out.emplace_back(q.integer(0), q.integer(1));
+    return out;
+  }
+
+  /// The file's schema version (`PRAGMA user_version`): `schema_version`, or 1 for a
+  /// version-1 store opened read-only.
+  int file_schema_version() const {
+    return static_cast<int>(detail::query_integer(*c_, "PRAGMA user_version"));
+  }
+
+  /// SQLite's own findings on the file's pages and indexes, at most `limit` lines: `PRAGMA
+  /// quick_check` (every page read, O(file size)), or with `thorough` `PRAGMA
+  /// integrity_check` (index contents too). Empty when SQLite finds the file sound.
+  std::vector<std::string> damage(bool thorough = false, int limit = 100) const {
+    std::vector<std::string> out;
+    const std::string sql = std::string(thorough ? "PRAGMA integrity_check(" : "PRAGMA quick_check(") +
+                            std::to_string(limit) + ")";
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(c_->db(), sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
+      out.push_back(c_->reason());
+      return out;
+    }
+    int rc = 0;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
+      const auto* text = sqlite3_column_text(stmt, 0);
+      const std::string line = text ? reinterpret_cast<const char*>(text) : "";
+      if (line != "ok") out.push_back(line);
+    }
+    if (rc != SQLITE_DONE) out.push_back(sqlite3_errmsg(c_->db()));
+    sqlite3_finalize(stmt);
+    return out;
   }
 
   /// The meta value of `key`, if set.

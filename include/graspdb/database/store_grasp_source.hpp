@@ -3,8 +3,9 @@
 /// `StoreGraspSource`: an `SqliteStore` seen as the database planner's `GraspSource`
 /// (`planner/grasp_source.hpp`). The models (labels, descriptor, centre of mass, principal
 /// axes, scaled versions by radius) are read once at construction; grasps are queried from
-/// the store on each call. Also where a stored model's geometry lives and how its scaled
-/// mesh is rebuilt (`scaled_model_mesh`, the same construction the builder planned on).
+/// the store on each call, a build job's checked against its stored digest. Also where a
+/// stored model's geometry lives and how its scaled mesh is rebuilt (`scaled_model_mesh`, the
+/// same construction the builder planned on).
 
 #include <cstdint>
 #include <filesystem>
@@ -78,11 +79,25 @@ class StoreGraspSource {
   std::span<const SourceModel> models() const noexcept { return models_; }
 
   /// The grasps of the hand named `hand` on `scaled_model_id`, by grasp id (every source:
-  /// EIGENGRASPS, HUMAN, ...); empty for a hand the store does not know.
+  /// EIGENGRASPS, HUMAN, ...); empty for a hand the store does not know. Grasps of a build job
+  /// with a stored digest are checked against it (`database/job_digest.hpp`): throws `Error`
+  /// naming the job when a stored value changed since its build.
   std::vector<Grasp> grasps(std::int64_t scaled_model_id, const std::string& hand) const {
     std::vector<Grasp> out;
     const auto it = hands_.find(hand);
     if (it == hands_.end()) return out;
+    if (const auto job = store_->job(scaled_model_id, it->second)) {
+      const auto stored = store_->stored_job_digest(job->id);
+      if (stored) {
+        const std::string now = store_->computed_job_digest(job->id);
+        if (now != *stored) {
+          throw Error(store_->path().string(), "build job " + std::to_string(job->id),
+                      "its grasps changed since they were stored (digest " + *stored + " then, " +
+                          now + " now); graspdb check --db " + store_->path().string() +
+                          " names the rows");
+        }
+      }
+    }
     for (GraspRecord& r : store_->grasps(scaled_model_id, it->second)) {
       out.push_back(std::move(r.grasp));
     }

@@ -164,6 +164,30 @@ inline bool check_first_run_or_resume(const SqliteStore& store, const BuildOptio
   return false;
 }
 
+/// Throws `Error` naming the first pending job that already has grasps (and how many more
+/// there are): a state only a file not written by graspdb build can hold (a version-2 store's
+/// schema refuses it), where running the job would store its grasps twice. The builder
+/// refuses rather than delete grasps it did not store.
+inline void check_no_pending_job_has_grasps(const SqliteStore& store) {
+  const auto jobs = store.pending_jobs_with_grasps();
+  if (jobs.empty()) return;
+  const auto [job_id, grasps] = jobs.front();
+  std::string job = "build job " + std::to_string(job_id);
+  for (const BuildJobRecord& j : store.jobs()) {
+    if (j.id != job_id) continue;
+    const auto scaled = store.scaled_model(j.scaled_model_id);
+    const auto hand = store.hand_name(j.hand_id);
+    if (scaled && hand) job += " (" + scaled->name + ", " + *hand + ")";
+  }
+  throw Error(store.path().string(), job,
+              "pending, yet " + std::to_string(grasps) + " grasp(s) of its scaled model and hand "
+              "are stored" + (jobs.size() > 1 ? " (and " + std::to_string(jobs.size() - 1) +
+                                                    " more such jobs)" : std::string()) +
+                  ": running it would store them twice; graspdb build stores a job's grasps "
+                  "only with its done mark, so this file was written by something else "
+                  "(graspdb check --db FILE lists the problems)");
+}
+
 /// Throws `Error` when the models digest differs from the one the first build stored.
 inline void check_models_unchanged(const SqliteStore& store, const std::string& digest,
                                    const std::string& root) {

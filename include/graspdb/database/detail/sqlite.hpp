@@ -2,7 +2,8 @@
 /// \file
 /// A thin RAII layer over the SQLite 3 C API for the store: one connection, a cache of
 /// prepared statements keyed by their SQL, a statement cursor that resets itself, and
-/// SQLite's failures turned into `graspdb::Error` naming the database file.
+/// SQLite's failures turned into one-line `graspdb::Error`s naming the database file (a
+/// damaged file says so and names `graspdb check`).
 
 #include <sqlite3.h>
 
@@ -19,7 +20,25 @@
 
 namespace graspdb::detail {
 
-/// One SQLite connection and its prepared statements. Finalises them all before closing.
+/// `sql` on one line (runs of whitespace as one space), at most `max_bytes` bytes, for an
+/// error message's context.
+inline std::string sql_excerpt(std::string_view sql, std::size_t max_bytes = 80) {
+  std::string out;
+  for (const char c : sql) {
+    const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+    if (space && (out.empty() || out.back() == ' ')) continue;
+    out += space ? ' ' : c;
+    if (out.size() >= max_bytes) return out + "...";
+  }
+  if (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+/// One SQLite connection and its prepared statements. Finalises them all before closing; a
+/// connection marked `leave_rollback_journal` then switches the file from WAL to the rollback
+/// journal (`journal_mode = DELETE`, which checkpoints and removes the `-wal` and `-shm`
+/// files), so a finished store is readable from read-only media. The switch needs the file to
+/// itself: while another connection has it open, it stays in WAL mode.
 class SqliteConnection {
  public:
   SqliteConnection(std::filesystem::path path, sqlite3* db) : path_(std::move(path)), db_(db) {}
@@ -27,15 +46,34 @@ class SqliteConnection {
   SqliteConnection& operator=(const SqliteConnection&) = delete;
   ~SqliteConnection() {
     for (auto& entry : statements_) sqlite3_finalize(entry.second);
+    if (leave_rollback_journal_) {
+      sqlite3_busy_timeout(db_, 0);
+      sqlite3_exec(db_, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+    }
     sqlite3_close_v2(db_);
   }
 
   sqlite3* db() const noexcept { return db_; }
   const std::filesystem::path& path() const noexcept { return path_; }
 
-  /// Throws `Error(path, context, SQLite's message)`.
+  /// Whether closing switches the file to the rollback journal (writable stores).
+  void leave_rollback_journal(bool on) noexcept { leave_rollback_journal_ = on; }
+
+  /// SQLite's message for the last failure; for a damaged file, that it is damaged and how to
+  /// list the damage.
+  std::string reason() const {
+    const int code = sqlite3_errcode(db_) & 0xff;
+    std::string message = sqlite3_errmsg(db_);
+    if (code == SQLITE_CORRUPT || code == SQLITE_NOTADB) {
+      message = "damaged SQLite file (" + message + "); graspdb check --db " + path_.string() +
+                " lists the damage";
+    }
+    return message;
+  }
+
+  /// Throws `Error(path, context, reason())`.
   [[noreturn]] void fail(std::string_view context) const {
-    throw Error(path_.string(), std::string(context), sqlite3_errmsg(db_));
+    throw Error(path_.string(), std::string(context), reason());
   }
 
   /// The cached prepared statement of `sql`, prepared on first use. `sql` must outlive the
@@ -45,7 +83,7 @@ class SqliteConnection {
     if (it != statements_.end()) return it->second;
     sqlite3_stmt* stmt = nullptr;
     if (sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK) {
-      fail("preparing \"" + std::string(sql) + "\"");
+      fail("preparing \"" + sql_excerpt(sql) + "\"");
     }
     statements_.emplace(sql, stmt);
     return stmt;
@@ -55,9 +93,8 @@ class SqliteConnection {
   void execute(const std::string& sql) {
     char* message = nullptr;
     if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-      std::string reason = message ? message : sqlite3_errmsg(db_);
       sqlite3_free(message);
-      throw Error(path_.string(), "executing \"" + sql.substr(0, 60) + "\"", reason);
+      fail("executing \"" + sql_excerpt(sql, 60) + "\"");
     }
   }
 
@@ -68,6 +105,7 @@ class SqliteConnection {
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
   std::unordered_map<const char*, sqlite3_stmt*> statements_;
+  bool leave_rollback_journal_ = false;
 };
 
 /// One use of a cached statement: bind parameters (1-based, in order), step, read columns;
@@ -109,7 +147,7 @@ class SqliteQuery {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    connection_->fail("running \"" + std::string(sql_.substr(0, 80)) + "\"");
+    connection_->fail("running \"" + sql_excerpt(sql_) + "\"");
   }
 
   /// Steps to completion (an INSERT, UPDATE or DELETE).
@@ -118,6 +156,8 @@ class SqliteQuery {
     }
   }
 
+  /// The storage class of a column of the current row (`SQLITE_INTEGER`, `SQLITE_FLOAT`, ...).
+  int type(int column) const { return sqlite3_column_type(stmt_, column); }
   std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
   double real(int column) const { return sqlite3_column_double(stmt_, column); }
   std::string text(int column) const {
@@ -129,7 +169,7 @@ class SqliteQuery {
 
  private:
   void check(int rc) {
-    if (rc != SQLITE_OK) connection_->fail("binding a parameter of \"" + std::string(sql_.substr(0, 80)) + "\"");
+    if (rc != SQLITE_OK) connection_->fail("binding a parameter of \"" + sql_excerpt(sql_) + "\"");
   }
 
   SqliteConnection* connection_;
