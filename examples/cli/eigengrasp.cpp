@@ -24,8 +24,9 @@
 #include "grasp_report.hpp"
 #include "json.hpp"
 #include "object_size.hpp"
+#include "scaled_mesh.hpp"
+#include "graspdb/core/deadline.hpp"
 #include "graspdb/geometry/object.hpp"
-#include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/eigengrasp_planner.hpp"
 #include "graspdb/precompiled_hands.hpp"
@@ -46,6 +47,8 @@ int run_eigengrasp(const Words& words) {
   options.grasps = static_cast<int>(args.integer<std::int64_t>("--grasps", 15, 0, 100000));
   options.time_limit = args.number("--time-limit", options.time_limit);
   if (!(options.time_limit >= 0.0)) throw UsageError("--time-limit must be non-negative");
+  // The limit bounds the whole command: loading and preparing the mesh count against it.
+  const Deadline deadline(options.time_limit);
   options.seed = static_cast<std::uint64_t>(
       args.integer<std::int64_t>("--seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
   options.threads = static_cast<int>(args.integer<std::int64_t>("--threads", 1, 1, 256));
@@ -62,9 +65,7 @@ int run_eigengrasp(const Words& words) {
   const double scale = args.number("--scale", 1.0);
   if (!(scale > 0.0)) throw UsageError("--scale must be positive");
 
-  Object object = load_object(path);
-  if (scale != 1.0)
-    object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
+  const Object object(load_scaled_mesh(path, scale), path);
 
   return with_hand(*hand_name, [&](const auto& hand) {
     check_object_size(hand, object, path, scale, args.has(any_size_flag));
@@ -72,7 +73,7 @@ int run_eigengrasp(const Words& words) {
       std::fprintf(stderr, "planning up to %d grasps for %.1f s at most...\n", options.grasps,
                    options.time_limit);
     }
-    const EigengraspPlannerResult result = plan_eigengrasp(hand, object, options);
+    const EigengraspPlannerResult result = plan_eigengrasp(hand, object, options, deadline);
     const char* status = planner_status_name(result.status);
     if (args.json()) {
       JsonWriter json;

@@ -15,9 +15,9 @@
 #include "hand_report.hpp"
 #include "json.hpp"
 #include "object_size.hpp"
+#include "scaled_mesh.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/geometry/object.hpp"
-#include "graspdb/geometry/transform.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/develop_grasp.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
@@ -38,8 +38,7 @@ int run_grasp(const Words& words) {
   if (!(approach >= 0.0)) throw UsageError("--approach must be non-negative");
   const double scale = args.number("--scale", 1.0);
   if (!(scale > 0.0)) throw UsageError("--scale must be positive");
-  Object object = load_object(path);
-  if (scale != 1.0) object = Object(scaled_about_center_of_mass(object.mesh(), scale), object.name());
+  const Object object(load_scaled_mesh(path, scale), path);
   return with_hand(*hand_name, [&](const auto& hand) {
     check_object_size(hand, object, path, scale, args.has(any_size_flag));
     using H = typename std::decay_t<decltype(hand)>::Policy;

@@ -8,9 +8,8 @@
 #include "commands.hpp"
 #include "json.hpp"
 #include "mesh_report.hpp"
-#include "graspdb/geometry/io/load_mesh.hpp"
+#include "scaled_mesh.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
-#include "graspdb/geometry/transform.hpp"
 
 namespace graspdb::cli {
 
@@ -21,9 +20,8 @@ int run_massprops(const Words& words) {
   const double scale = args.number("--scale", 1.0);
   if (!(scale > 0.0)) throw UsageError("--scale must be positive");
 
-  TriMesh mesh = load_mesh(path);
-  if (scale != 1.0) mesh = scaled_about_center_of_mass(mesh, scale);
-  const MassProperties props = mass_properties(mesh);
+  const TriMesh mesh = load_scaled_mesh(path, scale);
+  const MassProperties props = mass_properties_of(mesh, path, scale);
 
   if (args.json()) {
     JsonWriter json;

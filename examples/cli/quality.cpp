@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "graspdb/contact/soft_finger.hpp"
 #include "graspdb/contact/wrenches.hpp"
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/quality/grasp_quality.hpp"
 
 namespace graspdb::cli {
@@ -44,15 +44,19 @@ std::vector<std::string_view> split(std::string_view line) {
   }
 }
 
+// Read whole through read_file_bytes, so a device or an endless pipe is refused by name at its
+// size limit instead of growing one line without end.
 std::vector<Contact> read_contacts(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw Error(path, "", "cannot open the file");
+  const std::vector<char> bytes = read_file_bytes(path);
+  std::string_view rest(bytes.data(), bytes.size());
   static constexpr std::string_view columns[] = {"px", "py", "pz", "nx", "ny", "nz", "mu"};
   std::vector<Contact> contacts;
-  std::string line;
   bool header = false;
   int line_number = 0, row = 0;
-  while (std::getline(file, line)) {
+  while (!rest.empty()) {
+    const std::size_t newline = rest.find('\n');
+    const std::string_view line = rest.substr(0, newline);
+    rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
     ++line_number;
     if (trim(line).empty()) continue;
     const auto fields = split(line);

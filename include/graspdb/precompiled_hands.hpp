@@ -59,10 +59,11 @@
                                                      const Object&, HandScratch<H>&,               \
                                                      const DevelopOptions&);                       \
   EXTERN template EigengraspPlannerResult plan_eigengrasp<H>(const Hand<H>&, const Object&,        \
-                                                             const EigengraspPlannerOptions&);     \
+                                                             const EigengraspPlannerOptions&,      \
+                                                             const Deadline&);                     \
   EXTERN template PolishResult polish_grasp<H>(const Hand<H>&, const Object&,                      \
                                                const SearchSpace<H>&, const Grasp&,                \
-                                               const PolishOptions&);                              \
+                                               const PolishOptions&, const Deadline&);             \
   EXTERN template std::optional<TransferredGrasp> detail::transfer_grasp<H>(                       \
       const Hand<H>&, const Object&, const detail::TransferTask&, const DatabasePlannerOptions&,   \
       HandScratch<H>&)

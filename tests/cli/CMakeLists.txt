@@ -313,3 +313,4 @@ graspdb_cli_test(build_missing_db 2 ARGS build --models ${build_models} STDERR "
 graspdb_cli_test(build_missing_models 2 ARGS build --db ${build_bad_db} STDERR "missing --models DIR")
 include(${CMAKE_CURRENT_SOURCE_DIR}/import_faults.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/store_faults.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile_meshes.cmake)

@@ -229,6 +229,20 @@ TEST(AdvanceToContact, AnItemFarFromEverythingIsMeasuredOnce) {
   EXPECT_EQ(motion.measured[0], 1);
 }
 
+// A motion of length 0 measures each gap with a cap of the tolerance itself: a sphere far from
+// the floor is free, one resting within the tolerance touches.
+TEST(AdvanceToContact, AMotionOfLengthZeroTouchesOnlyWhatIsWithinTheTolerance) {
+  const AabbTree floor = floor_tree();
+  Motion far{floor, {{Sphere(0.01), line({0, 0, 0.2}, {0, 0, -0.1}), 0.1}}};
+  const AdvanceResult free = far.run(0.0);
+  EXPECT_FALSE(free.contact());
+  EXPECT_EQ(free.s, 0.0);
+  Motion resting{floor, {{Sphere(0.01), line({0, 0, 0.01 + 0.5 * tol}, {0, 0, -0.1}), 0.1}}};
+  const AdvanceResult touching = resting.run(0.0);
+  EXPECT_TRUE(touching.contact());
+  EXPECT_EQ(touching.s, 0.0);
+}
+
 TEST(AdvanceToContact, NoItemsRunToTheEnd) {
   const AabbTree floor = floor_tree();
   Motion motion{floor, {}};

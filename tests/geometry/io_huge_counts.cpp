@@ -1,22 +1,29 @@
-// Headers that claim billions of elements are refused before anything large is allocated.
-// This executable replaces the global operator new to record the largest single request
-// made while a parser runs.
+// Headers that claim billions of elements are refused before anything large is allocated, and
+// a read, parse or preparation that runs out of memory names its input. This executable
+// replaces the global operator new to record the largest single request made while a parser
+// runs, and to refuse large requests as a machine without the memory would.
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <string>
 
 #include "graspdb/geometry/io/load_mesh.hpp"
+#include "graspdb/geometry/object.hpp"
+#include "graspdb/geometry/primitives.hpp"
 #include "io_support.hpp"
 
 namespace {
 std::size_t largest_request = 0;
+// Requests of more bytes than this throw std::bad_alloc.
+std::size_t refused_above = std::numeric_limits<std::size_t>::max();
 }  // namespace
 
 void* operator new(std::size_t size) {
   if (size > largest_request) largest_request = size;
+  if (size > refused_above) throw std::bad_alloc();
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -109,6 +116,71 @@ TEST(HugeCounts, BinaryStlWithBillionsOfTriangles) {
 TEST(HugeCounts, AssimpOutOfMemoryOffThroughLoadMesh) {
   const auto path = test::mesh_file("assimp_out_of_memory.off");
   EXPECT_LT(largest_allocation_before_error([&] { load_mesh(path); }), small);
+}
+
+// While alive, every allocation above `bytes` fails as on a machine without the memory.
+class MemoryShortage {
+ public:
+  explicit MemoryShortage(std::size_t bytes) { refused_above = bytes; }
+  ~MemoryShortage() { refused_above = std::numeric_limits<std::size_t>::max(); }
+  MemoryShortage(const MemoryShortage&) = delete;
+  MemoryShortage& operator=(const MemoryShortage&) = delete;
+};
+
+// A mesh whose parse and preparation need single buffers of about 1 MB (40,962 vertices of 24
+// bytes, 81,920 triangles of 12): far above the shortage below.
+TriMesh mesh_needing_megabytes() { return make_icosphere(1.0, 6); }
+constexpr std::size_t shortage_bytes = 256 * 1024;
+
+std::string ascii_stl_of(const TriMesh& mesh) {
+  std::string out = "solid ball\n";
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    out += "facet normal 0 0 0\nouter loop\n";
+    for (const Vec3& v : mesh.corners(t)) {
+      out += "vertex " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " +
+             std::to_string(v.z()) + "\n";
+    }
+    out += "endloop\nendfacet\n";
+  }
+  return out + "endsolid ball\n";
+}
+
+TEST(OutOfMemory, EveryReaderNamesTheInputItRanOutOfMemoryOn) {
+  const TriMesh mesh = mesh_needing_megabytes();
+  const std::string off = format_off(mesh), obj = format_obj(mesh);
+  const std::string stl = format_stl(mesh), ply = format_ply(mesh, PlyEncoding::ascii);
+  const std::string stl_ascii = ascii_stl_of(mesh);
+  const auto parsing = [](const std::string& bytes) {
+    return "out of memory parsing " + std::to_string(bytes.size()) + " bytes";
+  };
+  const MemoryShortage shortage(shortage_bytes);
+  EXPECT_TRUE(test::throws_error([&] { parse_off(bytes_of(off), "a.off"); }, "a.off", "", parsing(off)));
+  EXPECT_TRUE(test::throws_error([&] { parse_obj(bytes_of(obj), "a.obj"); }, "a.obj", "", parsing(obj)));
+  EXPECT_TRUE(test::throws_error([&] { parse_stl(bytes_of(stl), "a.stl"); }, "a.stl", "", parsing(stl)));
+  EXPECT_TRUE(test::throws_error([&] { parse_stl(bytes_of(stl_ascii), "t.stl"); }, "t.stl", "",
+                                 parsing(stl_ascii)));
+  EXPECT_TRUE(test::throws_error([&] { parse_ply(bytes_of(ply), "a.ply"); }, "a.ply", "", parsing(ply)));
+  EXPECT_TRUE(test::throws_error([&] { parse_mesh(bytes_of(off), "b.off"); }, "b.off", "", parsing(off)));
+}
+
+TEST(OutOfMemory, AFileTooLargeForMemoryIsRefusedByPath) {
+  const auto path = test::temp_file("out_of_memory.stl");
+  const std::string stl = format_stl(mesh_needing_megabytes());
+  write_file_bytes(path, stl);
+  {
+    const MemoryShortage shortage(shortage_bytes);
+    EXPECT_TRUE(test::throws_error([&] { load_mesh(path); }, path.string(), "",
+                                   "out of memory reading " + std::to_string(stl.size()) + " bytes"));
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(OutOfMemory, PreparingAnObjectNamesIt) {
+  TriMesh mesh = mesh_needing_megabytes();
+  const std::string doing =
+      "out of memory preparing " + std::to_string(mesh.triangles.size()) + " triangles";
+  const MemoryShortage shortage(shortage_bytes);
+  EXPECT_TRUE(test::throws_error([&] { Object(std::move(mesh), "ball.off"); }, "ball.off", "", doing));
 }
 
 }  // namespace

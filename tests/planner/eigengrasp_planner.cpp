@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <string>
 
 #include "graspdb/collision/closest_point.hpp"
 #include "graspdb/geometry/primitives.hpp"
@@ -14,6 +18,16 @@ namespace graspdb {
 namespace {
 
 using Policy = Barrett<Rubber>;
+
+// A clock that moves on by one second each time it is read, from any thread. What the planner
+// sees of time then depends only on how often it looks, so a time limit's bound is checked
+// exactly and without measuring wall time: a deadline L seconds after the clock's first
+// reading has passed from read L + 1 on, and an evaluation that starts only after a check
+// that the deadline has not passed needs one of the L - 1 reads before it.
+struct TickingClock {
+  std::shared_ptr<std::atomic<std::int64_t>> reads = std::make_shared<std::atomic<std::int64_t>>(0);
+  double operator()() const { return static_cast<double>(++*reads); }
+};
 
 class BarrettOnABall : public ::testing::Test {
  protected:
@@ -144,17 +158,101 @@ TEST(EigengraspPlanner, SameSeedSameGraspsAtAnyThreadCount) {
   EXPECT_NE(c.grasps[0].pregrasp_pose.matrix(), a.grasps[0].pregrasp_pose.matrix());
 }
 
+TEST_F(BarrettOnABall, ADeadlineThatNeverComesChangesNothing) {
+  EigengraspPlannerOptions o;
+  o.grasps = 3;
+  o.time_limit = 1e15;  // on the deadline's clock, like the deadline
+  o.seed = 7;
+  o.polish_options.max_evaluations = 12;
+  const TickingClock clock;
+  const auto r = plan_eigengrasp(*hand_, *ball_, o, Deadline(1e15, clock));
+  EXPECT_EQ(r.status, PlannerStatus::found);
+  EXPECT_EQ(r.evaluations, result_->evaluations);
+  EXPECT_EQ(r.polish_evaluations, result_->polish_evaluations);
+  ASSERT_EQ(r.grasps.size(), result_->grasps.size());
+  for (std::size_t i = 0; i < r.grasps.size(); ++i) {
+    EXPECT_EQ(r.grasps[i].pregrasp_pose.matrix(), result_->grasps[i].pregrasp_pose.matrix());
+    EXPECT_EQ(r.grasps[i].epsilon, result_->grasps[i].epsilon);
+  }
+  // The run's seconds are the clock's: every read of it is one second.
+  EXPECT_GT(r.seconds, 0.0);
+  EXPECT_LE(r.seconds, static_cast<double>(*clock.reads));
+}
+
+TEST_F(BarrettOnABall, PolishingStartsNoEvaluationAfterTheDeadline) {
+  const SearchSpace<Policy> space(*hand_, *ball_);
+  const Grasp& g = result_->grasps.front();
+  for (const double limit : {0.0, 1.0, 5.0}) {
+    const TickingClock clock;
+    const PolishResult p = polish_grasp(*hand_, *ball_, space, g, {}, Deadline(limit, clock));
+    EXPECT_LE(p.evaluations, std::max(0.0, limit - 1.0)) << limit;
+    EXPECT_GE(p.grasp.epsilon, g.epsilon);
+    // Past the deadline the best pre-grasp is not developed again: the grasp stays as it was.
+    EXPECT_FALSE(p.improved);
+  }
+}
+
+// Every annealing step (parent or child), child development and polish evaluation asks the
+// deadline first, so the evaluations are at most the reads before it passed; and once it has
+// passed, the planner winds down in a few reads per child and per grasp. The deadline falls in
+// the parent's first batch, in the polish of the two grasps the ball's first batches yield,
+// and in the children of a later batch.
+TEST(EigengraspPlanner, NoEvaluationStartsAfterTheDeadlineAtAnyThreadCount) {
+  const Hand<Policy> hand;
+  const Object ball(make_icosphere(0.04, 2), "ball");
+  struct Case {
+    double limit;
+    int grasps;
+  };
+  for (const int threads : {1, 2}) {
+    for (const Case c : {Case{150.0, 1000}, Case{1425.0, 2}, Case{3000.0, 1000}}) {
+      EigengraspPlannerOptions o;
+      o.grasps = c.grasps;
+      o.time_limit = 1e15;  // the deadline decides
+      o.seed = 5;
+      o.threads = threads;
+      o.polish_options.max_evaluations = 8;
+      const TickingClock clock;
+      const auto r = plan_eigengrasp(hand, ball, o, Deadline(c.limit, clock));
+      const std::string what = std::to_string(threads) + " threads, limit " + std::to_string(c.limit);
+      if (c.grasps == 1000) {
+        EXPECT_EQ(r.status, PlannerStatus::time_limit) << what;
+      }
+      EXPECT_GT(r.evaluations, 0) << what;
+      EXPECT_LE(r.evaluations + r.polish_evaluations, static_cast<std::int64_t>(c.limit) - 1) << what;
+      const auto winding_down = 2 * o.children_per_batch + static_cast<int>(r.grasps.size()) + 8;
+      EXPECT_LE(*clock.reads, static_cast<std::int64_t>(c.limit) + winding_down) << what;
+    }
+  }
+}
+
+TEST(EigengraspPlanner, ALimitOfZeroEvaluatesNothing) {
+  const Hand<Policy> hand;
+  const Object ball(make_icosphere(0.04, 1), "ball");
+  EigengraspPlannerOptions o;
+  const auto passed = plan_eigengrasp(hand, ball, o, Deadline(0.0));
+  EXPECT_EQ(passed.status, PlannerStatus::time_limit);
+  EXPECT_EQ(passed.evaluations, 0);
+  EXPECT_TRUE(passed.grasps.empty());
+  o.time_limit = 0.0;
+  const auto zero = plan_eigengrasp(hand, ball, o);
+  EXPECT_EQ(zero.status, PlannerStatus::time_limit);
+  EXPECT_EQ(zero.evaluations, 0);
+}
+
+// The options' time limit counts on the deadline's clock from the planner's start.
 TEST(EigengraspPlanner, AnUngraspableObjectEndsAtTheTimeLimitWithNoGrasps) {
   const Hand<Policy> hand;
   const Object huge(make_box(Vec3(3.0, 3.0, 3.0)), "huge");
   EigengraspPlannerOptions o;
   o.grasps = 1;
-  o.time_limit = 1.5;
-  const auto r = plan_eigengrasp(hand, huge, o);
+  o.time_limit = 400;
+  const TickingClock clock;
+  const auto r = plan_eigengrasp(hand, huge, o, Deadline(std::numeric_limits<double>::infinity(), clock));
   EXPECT_TRUE(r.grasps.empty());
   EXPECT_EQ(r.status, PlannerStatus::time_limit);
-  EXPECT_GE(r.seconds, 1.5);
-  EXPECT_LT(r.seconds, 60.0);  // a batch overruns the limit by at most its own length
+  EXPECT_GE(r.seconds, 400.0);
+  EXPECT_LE(r.evaluations, 400);
 }
 
 TEST(EigengraspPlanner, RejectsBadOptions) {

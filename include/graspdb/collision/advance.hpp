@@ -77,11 +77,14 @@ AdvanceResult advance_to_contact(std::span<const double> speed, double s_end, do
   scratch.separating.assign(items, 0);
   const auto tested = [&](std::size_t i) { return speed[i] > 0.0; };
   // Measures item i at s (the configuration must be placed there); true when within tolerance.
+  // A gap answered at its cap says only that the gap is at least the cap, which at the end of
+  // the motion (a motion of length 0) is the tolerance itself: not a contact.
   const auto measure = [&](std::size_t i, double s) {
-    const double g = gap(i, speed[i] * (s_end - s) + tolerance);
+    const double cap = speed[i] * (s_end - s) + tolerance;
+    const double g = gap(i, cap);
     scratch.gap[i] = g;
     scratch.gap_at[i] = s;
-    return g <= tolerance;
+    return g <= tolerance && g < cap;
   };
   place(0.0);
   for (std::size_t i = 0; i < items; ++i) {

@@ -1,10 +1,14 @@
 #pragma once
 /// \file
 /// Whole-file reads and writes, for every reader and writer of graspdb's files (meshes, `.cla`
-/// and label tables, reports): one fread into one buffer, one fwrite from one buffer, and
-/// errors that name the path.
+/// and label tables, contact lists, reports): one fread into one buffer, one fwrite from one
+/// buffer, and errors that name the path. Reads are bounded: a file without a size (a pipe, a
+/// device) is read up to `unsized_read_limit`, and a read that runs out of memory says so with
+/// the path.
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -14,6 +18,7 @@
 #include <vector>
 
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/out_of_memory.hpp"
 
 namespace graspdb {
 
@@ -30,25 +35,51 @@ inline std::string errno_message() {
 
 }  // namespace detail
 
-/// The bytes of the file at `path`. Throws `Error(path, "", "cannot open: ...")` when the file
-/// is missing, unreadable or a directory, and "read failed: ..." on an I/O error.
+/// The most bytes `read_file_bytes` reads beyond a file's size as it was when opened (256 MiB):
+/// all of a file without a size (a pipe, a FIFO, a device such as `/dev/zero`), or what a
+/// regular file grew by while it was read. A regular file's own size needs no limit: it is
+/// known before anything is read, and memory for it is either there or refused by name.
+inline constexpr std::size_t unsized_read_limit = std::size_t{256} << 20;
+
+/// The bytes of the file at `path`. Throws `Error(path, "", ...)`: "cannot open: ..." when the
+/// file is missing, unreadable or a directory; "read failed: ..." on an I/O error; "out of
+/// memory reading N bytes" when its bytes do not fit in memory; and a refusal naming
+/// `unsized_read_limit` when a file without a size gives more than that.
 inline std::vector<char> read_file_bytes(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(name, "", "cannot open: is a directory");
   detail::FileHandle file(std::fopen(name.c_str(), "rb"));
   if (!file) throw Error(name, "", "cannot open: " + detail::errno_message());
-  std::vector<char> bytes;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > 0) {
-    bytes.resize(static_cast<std::size_t>(size));
-    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
-  }
-  // Files that grew, pipes and other files without a size are read to their end.
-  char chunk[1 << 14];
-  for (std::size_t got; (got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0;) {
-    bytes.insert(bytes.end(), chunk, chunk + got);
-  }
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  std::uintmax_t size = regular ? std::filesystem::file_size(path, ec) : 0;
+  if (ec) size = 0;
+  std::vector<char> bytes = naming_out_of_memory(name, "reading " + std::to_string(size) + " bytes", [&] {
+    std::vector<char> read(static_cast<std::size_t>(size));
+    std::size_t used = std::fread(read.data(), 1, read.size(), file.get());
+    // Whatever lies beyond the size known at opening (all of a file without one), in steps
+    // that double the part read so far.
+    const std::size_t known = used;
+    const std::size_t limit = known + unsized_read_limit;
+    int next = used == read.size() ? std::fgetc(file.get()) : EOF;
+    while (next != EOF) {
+      if (used == limit) {
+        const std::string most = std::to_string(unsized_read_limit >> 20) + " MiB";
+        throw Error(name, "",
+                    regular ? "grew by more than " + most + " while it was read: refused"
+                            : "is not a regular file and gives more than " + most +
+                                  ", the most read from a pipe, FIFO or device: refused");
+      }
+      if (used == read.size()) {
+        read.resize(std::min(limit, used + std::max(used - known, std::size_t{1} << 16)));
+      }
+      read[used++] = static_cast<char>(next);
+      used += std::fread(read.data() + used, 1, read.size() - used, file.get());
+      next = used == read.size() ? std::fgetc(file.get()) : EOF;
+    }
+    read.resize(used);
+    return read;
+  });
   if (std::ferror(file.get())) throw Error(name, "", "read failed: " + detail::errno_message());
   return bytes;
 }

@@ -23,6 +23,7 @@
 #include "graspdb/core/types.hpp"
 #include "graspdb/geometry/detail/distance_quadrature.hpp"
 #include "graspdb/geometry/detail/simplex_moments.hpp"
+#include "graspdb/geometry/mesh_magnitude.hpp"
 #include "graspdb/geometry/topology.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
@@ -102,6 +103,12 @@ inline MassProperties compute_mass_properties(const TriMesh& mesh,
   if (explicit_centre && !explicit_centre->allFinite()) {
     throw Error("centre", "", "coordinate is NaN or infinite");
   }
+  if (explicit_centre && explicit_centre->cwiseAbs().maxCoeff() > largest_mesh_coordinate) {
+    throw Error("centre", "",
+                "coordinate beyond the largest supported magnitude, " +
+                    detail::metres_text(largest_mesh_coordinate));
+  }
+  check_mesh_magnitude(mesh, "mesh");
   MassProperties mp;
   mp.topology = analyze_topology(mesh, scratch);
   mp.watertight = mp.topology.watertight;
@@ -114,9 +121,6 @@ inline MassProperties compute_mass_properties(const TriMesh& mesh,
     if (!referenced[v]) continue;
     mp.aabb_min = mp.aabb_min.cwiseMin(mesh.vertices[v]);
     mp.aabb_max = mp.aabb_max.cwiseMax(mesh.vertices[v]);
-  }
-  if (!mp.aabb_min.allFinite() || !mp.aabb_max.allFinite()) {
-    throw Error("mesh", "", "a vertex coordinate is NaN or infinite");
   }
 
   // Moments about the box centre: sums of terms of the mesh's own size, not of its offset.
@@ -191,8 +195,9 @@ inline MassProperties compute_mass_properties(const TriMesh& mesh,
 
 /// Mass properties of `mesh`, radii about the centre of mass (the surface centroid when the
 /// mesh bounds no solid). Reuses `scratch` so repeated calls do not allocate for topology.
-/// Throws `Error` (input "mesh") for a mesh without triangles of positive area, a non-finite
-/// coordinate or an out-of-range index.
+/// Throws `Error` (input "mesh") for a mesh without triangles of positive area, an
+/// out-of-range index, or a coordinate that is not finite or outside the supported
+/// magnitudes (`check_mesh_magnitude`), so that every value it returns is finite.
 inline MassProperties mass_properties(const TriMesh& mesh, TopologyScratch& scratch) {
   return detail::compute_mass_properties(mesh, std::nullopt, scratch);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "graspdb/core/out_of_memory.hpp"
 #include "graspdb/geometry/aabb_tree.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
@@ -20,17 +21,22 @@ namespace graspdb {
 class Object {
  public:
   /// Validates `mesh`, then computes its mass properties and builds its AABB tree. Throws
-  /// `Error` naming `name` for a mesh with no triangle of positive area, a non-finite vertex or
-  /// an index out of range.
+  /// `Error` naming `name` for a mesh with no triangle of positive area, a non-finite vertex,
+  /// an index out of range, coordinates outside the supported magnitudes
+  /// (`check_mesh_magnitude`), or too little memory to prepare it.
   explicit Object(TriMesh mesh, std::string name = "mesh")
       : name_(std::move(name)), mesh_(std::move(mesh)) {
     validate(mesh_, name_);
-    try {
-      properties_ = mass_properties(mesh_);
-    } catch (const Error& e) {
-      throw Error(name_, e.location(), e.reason());
-    }
-    tree_ = AabbTree(mesh_, name_);
+    const std::string doing =
+        "preparing " + std::to_string(mesh_.triangles.size()) + " triangles";
+    naming_out_of_memory(name_, doing, [&] {
+      try {
+        properties_ = mass_properties(mesh_);
+      } catch (const Error& e) {
+        throw Error(name_, e.location(), e.reason());
+      }
+      tree_ = AabbTree(mesh_, name_);
+    });
   }
 
   const std::string& name() const noexcept { return name_; }

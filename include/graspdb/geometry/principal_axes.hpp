@@ -14,6 +14,7 @@
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/types.hpp"
 #include "graspdb/geometry/detail/simplex_moments.hpp"
+#include "graspdb/geometry/mesh_magnitude.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
@@ -60,9 +61,11 @@ inline constexpr double principal_skew_tolerance = 1e-6;
 /// that plane are not determined by the shape: they are whatever the eigen-solver returns.
 ///
 /// Throws `Error` (input "mesh") for a mesh without triangles of positive area, a non-finite
-/// coordinate or an out-of-range index.
+/// coordinate or one outside the supported magnitudes (`check_mesh_magnitude`), or an
+/// out-of-range index.
 inline PrincipalFrame principal_axes(const TriMesh& mesh) {
   validate(mesh, "mesh");
+  check_mesh_magnitude(mesh, "mesh");
   if (mesh.triangles.empty()) throw Error("mesh", "", "has no triangles");
   const Vec3 reference = mesh.vertices[mesh.triangles.front()[0]];
   detail::MomentSums sums;

@@ -13,15 +13,24 @@
 /// child order. The grasps found
 /// therefore depend on the seed and the settings, not on the thread count or on timing (only
 /// where the time limit cuts a run short does the wall clock matter).
+///
+/// Time limit: the run ends at `time_limit` seconds after it starts or at the caller's
+/// `Deadline`, whichever comes first (the CLI's deadline counts from the command's start, so
+/// loading the mesh is inside the limit). The deadline is asked before every annealing step
+/// of the parent and of each child (a step: up to 11 collision checks and one grasp
+/// evaluation, an approach + autograsp + quality), before developing a child's best state,
+/// and before every polish evaluation; once it has passed, no such unit of work starts. A run
+/// therefore ends at most one unit of work per thread after its deadline (each thread
+/// finishes the one it is in), plus merging and sorting what was found: milliseconds.
 
 #include <algorithm>
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
 
+#include "graspdb/core/deadline.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/core/random.hpp"
@@ -38,7 +47,8 @@ namespace graspdb {
 struct EigengraspPlannerOptions {
   /// Stop after this many form-closure grasps (the paper: 15)...
   int grasps = 15;
-  /// ...or after this many seconds (the paper's cap: 20 minutes).
+  /// ...or after this many seconds (the paper's cap: 20 minutes), or at the deadline given to
+  /// `plan_eigengrasp`, whichever comes first.
   double time_limit = 1200.0;
   std::uint64_t seed = 0;
   /// Worker threads refining seeds (results do not depend on it).
@@ -77,6 +87,8 @@ struct EigengraspPlannerResult {
   std::int64_t polish_evaluations = 0;
   int seeds = 0;
   int refinements = 0;
+  /// Seconds from the planner's start to its return, and those spent polishing, on the
+  /// deadline's clock.
   double seconds = 0.0;
   double polish_seconds = 0.0;
   /// Mean epsilon of the grasps before and after polishing.
@@ -124,16 +136,16 @@ class ParentSearch {
         annealing_(AnnealingSchedule::graspit_default(), space.variables(), Vector::Zero(),
                    Rng::derived(options.seed, 0)()) {}
 
-  /// `parent_steps` annealing steps, collecting seeds; returns the energy evaluations. The
-  /// parent re-anneals every `parent_restart` steps.
-  std::int64_t run_batch() {
+  /// `parent_steps` annealing steps, collecting seeds, fewer once `deadline` has passed;
+  /// returns the energy evaluations. The parent re-anneals every `parent_restart` steps.
+  std::int64_t run_batch(const Deadline& deadline) {
     const auto legal = [&](const Vector& v) {
       const HandState<H> s = space_.state(v);
       return !near_avoided(s) && !in_collision(hand_, s, object_, scratch_);
     };
     const auto energy = [&](const Vector& v) { return energy_(hand_, object_, space_.state(v), scratch_); };
     std::int64_t evaluations = 0;
-    for (int step = 0; step < options_.parent_steps; ++step) {
+    for (int step = 0; step < options_.parent_steps && !deadline.passed(); ++step) {
       const AnnealingStep r = annealing_.step(energy, legal);
       evaluations += r.energy_evaluations;
       if (r.jumped() && annealing_.energy() < options_.seed_energy) add_seed(annealing_.state(), annealing_.energy());
@@ -231,14 +243,16 @@ class ChildRefinement {
   }
 
   /// Refines `seed` with the annealing seeded by `rng_seed`; its best state, when its energy
-  /// is negative, is developed into a grasp, kept when form closure with epsilon > 0.
-  ChildResult<H> refine(const Vector& seed, std::uint64_t rng_seed, HandScratch<H>& scratch) const {
+  /// is negative, is developed into a grasp, kept when form closure with epsilon > 0. Once
+  /// `deadline` has passed no further step starts and nothing is developed.
+  ChildResult<H> refine(const Vector& seed, std::uint64_t rng_seed, HandScratch<H>& scratch,
+                        const Deadline& deadline) const {
     ChildResult<H> out;
     SimulatedAnnealing<SearchSpace<H>::dim> child(AnnealingSchedule::strict(), variables_, seed, rng_seed);
     child.set_target(seed);
     const auto legal = [&](const Vector& v) { return !in_collision(hand_, space_.state(v), object_, scratch); };
     const auto energy = [&](const Vector& v) { return energy_(hand_, object_, space_.state(v), scratch); };
-    for (int step = 0; step < steps_; ++step) {
+    for (int step = 0; step < steps_ && !deadline.passed(); ++step) {
       const AnnealingStep r = child.step(energy, legal);
       out.evaluations += r.energy_evaluations;
       if (r.energy_evaluations > 0 && r.candidate_energy < out.energy && child.energy() == r.candidate_energy) {
@@ -246,7 +260,7 @@ class ChildRefinement {
         out.best = child.state();
       }
     }
-    if (out.energy < 0.0) {
+    if (out.energy < 0.0 && !deadline.passed()) {
       const auto outcome = energy_.develop(hand_, object_, space_.state(out.best), scratch, true);
       if (outcome.quality.form_closure && outcome.quality.epsilon > 0.0) {
         out.found = true;
@@ -288,23 +302,24 @@ void merge_children(std::vector<ChildResult<H>>& children, const SearchSpace<H>&
   }
 }
 
-/// Polishes every grasp of `found` when `options.polish` (`polish_grasp`), and records the
-/// polish statistics and the mean epsilon before and after in `result`.
+/// Polishes every grasp of `found` when `options.polish` (`polish_grasp`, which stops at
+/// `deadline`; the grasps after that stay as found), and records the polish statistics and
+/// the mean epsilon before and after in `result`.
 template <HandModel H>
 void polish_found(const Hand<H>& hand, const Object& object, const SearchSpace<H>& space,
-                  const EigengraspPlannerOptions& options, std::vector<Grasp>& found,
-                  EigengraspPlannerResult& result) {
+                  const EigengraspPlannerOptions& options, const Deadline& deadline,
+                  std::vector<Grasp>& found, EigengraspPlannerResult& result) {
   if (options.polish) {
-    const auto polish_start = std::chrono::steady_clock::now();
+    const double polish_start = deadline.now();
     double before = 0.0, after = 0.0;
     for (Grasp& g : found) {
       before += g.epsilon;
-      const PolishResult p = polish_grasp(hand, object, space, g, options.polish_options);
+      const PolishResult p = polish_grasp(hand, object, space, g, options.polish_options, deadline);
       result.polish_evaluations += p.evaluations;
       g = p.grasp;
       after += g.epsilon;
     }
-    result.polish_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - polish_start).count();
+    result.polish_seconds = deadline.now() - polish_start;
     if (!found.empty()) {
       result.epsilon_before_polish = before / static_cast<double>(found.size());
       result.epsilon_after_polish = after / static_cast<double>(found.size());
@@ -318,15 +333,16 @@ void polish_found(const Hand<H>& hand, const Object& object, const SearchSpace<H
 
 }  // namespace detail
 
-/// Runs the eigengrasp planner on `object` with `hand` (see the file comment). Throws `Error`
-/// for invalid options.
+/// Runs the eigengrasp planner on `object` with `hand` until `options.grasps` grasps, for
+/// at most `options.time_limit` seconds and not past `deadline` (see the file comment on how
+/// far past it a run may end). Throws `Error` for invalid options.
 template <HandModel H>
 EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& object,
-                                        const EigengraspPlannerOptions& options = {}) {
+                                        const EigengraspPlannerOptions& options = {},
+                                        const Deadline& deadline = Deadline::never()) {
   detail::check_eigengrasp_options(options);
-  using Clock = std::chrono::steady_clock;
-  const auto start_time = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start_time).count(); };
+  const double start_time = deadline.now();
+  const Deadline limit = deadline.within(options.time_limit);
   const SearchSpace<H> space(hand, object);
   detail::ParentSearch<H> parent(hand, object, space, options);
   const detail::ChildRefinement<H> children(hand, object, space, options);
@@ -336,27 +352,27 @@ EigengraspPlannerResult plan_eigengrasp(const Hand<H>& hand, const Object& objec
   std::vector<Grasp> found;
   std::uint64_t child_index = 0;
   while (static_cast<int>(found.size()) < options.grasps) {
-    if (elapsed() >= options.time_limit) {
+    if (limit.passed()) {
       result.status = PlannerStatus::time_limit;
       break;
     }
-    result.evaluations += parent.run_batch();
+    result.evaluations += parent.run_batch(limit);
     const auto batch = parent.hand_out_seeds();
     if (batch.empty()) continue;
     std::vector<std::uint64_t> child_seeds(batch.size());
     for (std::uint64_t& s : child_seeds) s = Rng::derived(options.seed, ++child_index)();
     std::vector<detail::ChildResult<H>> refined =
         parallel_map(batch.size(), options.threads, hand_scratch, [&](std::size_t i, HandScratch<H>& scratch) {
-          return children.refine(batch[i].v, child_seeds[i], scratch);
+          return children.refine(batch[i].v, child_seeds[i], scratch, limit);
         });
     detail::merge_children(refined, space, object.max_radius(), options, parent, found, result);
   }
   result.seeds = parent.seeds_collected();
 
-  detail::polish_found(hand, object, space, options, found, result);
+  detail::polish_found(hand, object, space, options, limit, found, result);
   std::stable_sort(found.begin(), found.end(), [](const Grasp& a, const Grasp& b) { return a.epsilon > b.epsilon; });
   result.grasps = std::move(found);
-  result.seconds = elapsed();
+  result.seconds = limit.now() - start_time;
   return result;
 }
 }  // namespace graspdb

@@ -5,7 +5,9 @@
 /// autograsp + epsilon, bounded to a small trust region around the pre-grasp. The best
 /// pre-grasp seen is kept (NLopt's own result is not trusted blindly: an evaluation that
 /// throws or stalls still leaves the best one), and the input is returned unchanged unless a
-/// strictly better grasp was found, so polishing never lowers epsilon.
+/// strictly better grasp was found, so polishing never lowers epsilon. A deadline bounds it:
+/// no evaluation starts once the deadline has passed (NLopt is stopped from the objective),
+/// and the best pre-grasp seen is only re-developed into a grasp record before it.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +16,7 @@
 
 #include <nlopt.hpp>
 
+#include "graspdb/core/deadline.hpp"
 #include "graspdb/hand/collision.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/planner/energy.hpp"
@@ -69,11 +72,12 @@ Grasp grasp_record(const Hand<H>& hand, const SearchSpace<H>& space,
 
 }  // namespace detail
 
-/// Polishes `grasp` (a grasp of `hand` on `object` found in `space`). Throws `Error` for a
-/// grasp of another hand or invalid options.
+/// Polishes `grasp` (a grasp of `hand` on `object` found in `space`), evaluating nothing
+/// once `deadline` has passed. Throws `Error` for a grasp of another hand or invalid options.
 template <HandModel H>
 PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const SearchSpace<H>& space,
-                          const Grasp& grasp, const PolishOptions& options = {}) {
+                          const Grasp& grasp, const PolishOptions& options = {},
+                          const Deadline& deadline = Deadline::never()) {
   using Vector = typename SearchSpace<H>::Vector;
   constexpr int dim = SearchSpace<H>::dim;
   constexpr int eigen_dim = SearchSpace<H>::eigen_dim;
@@ -107,6 +111,7 @@ PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const Searc
   Vector best_v = v0;
   bool found = false;
   const auto objective = [&](const std::vector<double>& xs) {
+    if (deadline.passed()) throw nlopt::forced_stop();
     ++result.evaluations;
     Vector v;
     for (int i = 0; i < dim; ++i) v[i] = xs[static_cast<std::size_t>(i)];
@@ -138,7 +143,7 @@ PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const Searc
   } catch (const std::exception&) {
     // Roundoff-limited or forced stops keep the best evaluation seen.
   }
-  if (!found) return result;
+  if (!found || deadline.passed()) return result;
   const auto outcome = evaluate.develop(hand, object, space.state(best_v), scratch, true);
   if (outcome.quality.form_closure && outcome.quality.epsilon > grasp.epsilon) {
     result.grasp = detail::grasp_record(hand, space, best_v, outcome, evaluate.energy(outcome.quality));

@@ -71,9 +71,11 @@ inline double integrate_distance(const Vec3& a, const Vec3& b, const Vec3& c,
     const Vec3 g = (p.a + p.b + p.c) / 3.0;
     const double spread_sq =
         std::max({(p.a - g).squaredNorm(), (p.b - g).squaredNorm(), (p.c - g).squaredNorm()});
+    // Split only on a definite "too large": a NaN comparison (overflowed corners) stops the
+    // subdivision instead of running it to full depth everywhere.
     constexpr double k = distance_quadrature_ratio;
-    const bool small = (2.0 + k) * (2.0 + k) * spread_sq <= k * k * g.squaredNorm();
-    if (small || p.depth >= distance_quadrature_depth) {
+    const bool large = (2.0 + k) * (2.0 + k) * spread_sq > k * k * g.squaredNorm();
+    if (!large || p.depth >= distance_quadrature_depth) {
       total += distance_rule(p.a, p.b, p.c, area);
       continue;
     }

@@ -17,6 +17,7 @@
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/core/number_text.hpp"
 #include "graspdb/geometry/io/detail/obj_reader.hpp"
+#include "graspdb/geometry/io/detail/parse_memory.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
@@ -25,7 +26,8 @@ namespace graspdb {
 /// the line for malformed statements, references to vertices not yet defined, index 0,
 /// faces of fewer than 3 vertices and NaN or infinite coordinates.
 inline TriMesh parse_obj(std::span<const char> bytes, const std::string& input_name) {
-  return detail::parse_obj_bytes(bytes, input_name);
+  return naming_out_of_memory(input_name, detail::parsing_bytes(bytes),
+                              [&] { return detail::parse_obj_bytes(bytes, input_name); });
 }
 
 /// Reads the OBJ file at `path`; errors name the path ("cannot open" when it is missing).

@@ -18,6 +18,7 @@
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/ascii_mesh_body.hpp"
 #include "graspdb/geometry/io/detail/off_reader.hpp"
+#include "graspdb/geometry/io/detail/parse_memory.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
 namespace graspdb {
@@ -27,7 +28,8 @@ namespace graspdb {
 /// out of range, faces of fewer than 3 vertices, NaN or infinite coordinates and counts too
 /// large for the file's size (checked before anything is allocated).
 inline TriMesh parse_off(std::span<const char> bytes, const std::string& input_name) {
-  return detail::parse_off_bytes(bytes, input_name);
+  return naming_out_of_memory(input_name, detail::parsing_bytes(bytes),
+                              [&] { return detail::parse_off_bytes(bytes, input_name); });
 }
 
 /// Reads the OFF file at `path`; errors name the path ("cannot open" when it is missing).

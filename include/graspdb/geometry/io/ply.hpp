@@ -20,6 +20,7 @@
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/ascii_mesh_body.hpp"
 #include "graspdb/geometry/io/detail/byte_order.hpp"
+#include "graspdb/geometry/io/detail/parse_memory.hpp"
 #include "graspdb/geometry/io/detail/ply_ascii_body.hpp"
 #include "graspdb/geometry/io/detail/ply_binary_body.hpp"
 #include "graspdb/geometry/io/detail/ply_counts.hpp"
@@ -36,16 +37,18 @@ namespace graspdb {
 /// fewer than 3 vertices, NaN or infinite coordinates and element counts too large for the
 /// file's size (checked before anything is allocated).
 inline TriMesh parse_ply(std::span<const char> bytes, const std::string& input_name) {
-  const detail::PlyHeader header = detail::parse_ply_header(bytes, input_name);
-  const detail::PlyRoles roles = detail::find_ply_roles(header, bytes, input_name);
-  detail::check_ply_counts(header, roles, bytes, input_name);
-  TriMesh mesh;
-  if (header.encoding == PlyEncoding::ascii) {
-    detail::PlyAsciiBody(bytes, header, input_name).read(header, roles, mesh);
-  } else {
-    detail::PlyBinaryBody(bytes, header, input_name).read(header, roles, mesh);
-  }
-  return mesh;
+  return naming_out_of_memory(input_name, detail::parsing_bytes(bytes), [&] {
+    const detail::PlyHeader header = detail::parse_ply_header(bytes, input_name);
+    const detail::PlyRoles roles = detail::find_ply_roles(header, bytes, input_name);
+    detail::check_ply_counts(header, roles, bytes, input_name);
+    TriMesh mesh;
+    if (header.encoding == PlyEncoding::ascii) {
+      detail::PlyAsciiBody(bytes, header, input_name).read(header, roles, mesh);
+    } else {
+      detail::PlyBinaryBody(bytes, header, input_name).read(header, roles, mesh);
+    }
+    return mesh;
+  });
 }
 
 /// Reads the PLY file at `path`; errors name the path ("cannot open" when it is missing).

@@ -21,6 +21,7 @@
 
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/geometry/io/detail/byte_order.hpp"
+#include "graspdb/geometry/io/detail/parse_memory.hpp"
 #include "graspdb/geometry/io/detail/stl_reader.hpp"
 #include "graspdb/geometry/trimesh.hpp"
 
@@ -28,12 +29,14 @@ namespace graspdb {
 
 /// Parses ASCII STL text held in memory; `input_name` names it in errors (with the line).
 inline TriMesh parse_stl_ascii(std::span<const char> bytes, const std::string& input_name) {
-  return detail::parse_ascii_stl_bytes(bytes, input_name);
+  return naming_out_of_memory(input_name, detail::parsing_bytes(bytes),
+                              [&] { return detail::parse_ascii_stl_bytes(bytes, input_name); });
 }
 
 /// Parses a binary STL held in memory; `input_name` names it in errors (with the byte).
 inline TriMesh parse_stl_binary(std::span<const char> bytes, const std::string& input_name) {
-  return detail::parse_binary_stl_bytes(bytes, input_name);
+  return naming_out_of_memory(input_name, detail::parsing_bytes(bytes),
+                              [&] { return detail::parse_binary_stl_bytes(bytes, input_name); });
 }
 
 /// Parses an STL held in memory, ASCII or binary: binary when the size is exactly
