@@ -66,3 +66,7 @@ graspdb_cli_test(build_hand_twice 2 ARGS build --models ${build_models} --db ${b
   --hands human,barrett-rubber,human STDERR "--hands lists 'human' twice")
 graspdb_cli_test(build_scale_twice 2 ARGS build --models ${build_models} --db ${build_bad_db}
   --scales 1,1.25,1.0 STDERR "--scales lists 1 twice")
+
+# One build at a time per database: the builds that resume build.sqlite take its lock, so they
+# run one after the other (the second would exit at once, "in use by another build").
+set_tests_properties(cli.build_resume_runs_nothing cli.build_other_seed PROPERTIES RESOURCE_LOCK cli_build_db)
