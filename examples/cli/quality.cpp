@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -86,8 +87,14 @@ std::vector<Contact> read_contacts(const std::string& path) {
                         "' is not a finite number");
       }
     }
-    const Vec3 normal(v[3], v[4], v[5]);
-    if (!(normal.norm() > 0.0)) throw Error(path, where, "the normal is zero");
+    Vec3 normal(v[3], v[4], v[5]);
+    if (normal.cwiseAbs().maxCoeff() == 0.0) throw Error(path, where, "the normal is zero");
+    // A normal whose squared length overflows or underflows is normalised from its largest
+    // component instead; any other is normalised as written.
+    const double squared = normal.squaredNorm();
+    if (!std::isfinite(squared) || squared < std::numeric_limits<double>::min()) {
+      normal /= normal.cwiseAbs().maxCoeff();
+    }
     if (v[6] < 0.0) throw Error(path, where, "mu is negative");
     contacts.push_back(make_contact(Vec3(v[0], v[1], v[2]), normal, v[6]));
   }
@@ -106,6 +113,29 @@ std::vector<Wrench> wrenches_with_edges(int edges, const std::vector<Contact>& c
       return contact_wrenches(Model<Edges>{}, std::span<const Contact>(contacts), frame);
     }
     return wrenches_with_edges<Model, Edges + 1>(edges, contacts, frame);
+  }
+}
+
+// The magnitude rule for contacts: every wrench component is finite and at most
+// `largest_wrench_component` in magnitude, so epsilon and the 6-D volume stay finite. A contact
+// whose torque |p - center| / radius, or whose friction, breaks it is refused by its row.
+constexpr double largest_wrench_component = 1e30;
+
+void check_wrench_magnitudes(const std::string& path, const std::vector<Contact>& contacts,
+                             const std::vector<Wrench>& wrenches, const WrenchFrame& frame) {
+  if (contacts.empty()) return;
+  const std::size_t per_contact = wrenches.size() / contacts.size();
+  for (std::size_t w = 0; w < wrenches.size(); ++w) {
+    const double largest = wrenches[w].cwiseAbs().maxCoeff();
+    if (largest <= largest_wrench_component) continue;  // false for NaN too
+    const Contact& c = contacts[w / per_contact];
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "its wrench reaches %.3g (|p - center| / radius = %.3g, mu = %.3g): beyond the "
+                  "largest supported magnitude, %.0e",
+                  largest, (c.point - frame.center).norm() / frame.torque_scale, c.mu,
+                  largest_wrench_component);
+    throw Error(path, "row " + std::to_string(w / per_contact + 1), text);
   }
 }
 
@@ -133,6 +163,7 @@ int run_quality(const Words& words) {
   const std::vector<Wrench> wrenches =
       model == "point" ? wrenches_with_edges<PointWithFriction>(edges, contacts, frame)
                        : wrenches_with_edges<SoftFinger>(edges, contacts, frame);
+  check_wrench_magnitudes(path, contacts, wrenches, frame);
   QualityScratch scratch;
   const GraspQuality q = grasp_quality(wrenches, scratch, VolumePolicy::always);
 

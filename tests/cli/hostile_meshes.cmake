@@ -124,3 +124,48 @@ graspdb_cli_test(hostile_grasp_full_approach 0 ARGS ${ball_grasp}
 graspdb_cli_test(hostile_eigengrasp_zero_time_limit 0 ARGS eigengrasp ${data}/sphere.off --scale 0.08
   --hand barrett-rubber --time-limit 0 --json
   STDOUT "\"grasps\":\\[\\],\"evaluations\":0,.*\"status\":\"time_limit\",")
+
+# Contacts (graspdb quality): every wrench component finite and at most 1e30, or the row is
+# refused. The cube's face-centre contacts (epsilon mu / sqrt 3 with 4 edges) written at other
+# magnitudes: positions and torque radius scaled together keep every wrench, and normals of any
+# finite length are normalised to the same directions.
+function(hostile_cube_contacts name position normal mu)
+  set(text "px,py,pz,nx,ny,nz,mu\n")
+  foreach(axis 0 1 2)
+    foreach(sign "" "-")
+      set(p 0 0 0)
+      set(n 0 0 0)
+      list(REMOVE_AT p ${axis})
+      list(INSERT p ${axis} "${sign}${position}")
+      list(REMOVE_AT n ${axis})
+      if(sign STREQUAL "-")
+        list(INSERT n ${axis} "${normal}")
+      else()
+        list(INSERT n ${axis} "-${normal}")
+      endif()
+      list(JOIN p "," p)
+      list(JOIN n "," n)
+      string(APPEND text "${p},${n},${mu}\n")
+    endforeach()
+  endforeach()
+  file(WRITE ${hostile}/${name}.csv "${text}")
+endfunction()
+hostile_cube_contacts(contacts_1e29 1e29 1 0.5)
+hostile_cube_contacts(contacts_1e40 1e40 1 0.5)
+hostile_cube_contacts(contacts_long_normals 1 1e300 0.5)
+hostile_cube_contacts(contacts_short_normals 1 1e-300 0.5)
+hostile_cube_contacts(contacts_huge_mu 1 1 1e40)
+set(cube_epsilon "\"epsilon\":0\\.28867513459[0-9]*,")
+graspdb_cli_test(hostile_quality_large_scaled_radius 0 ARGS quality ${hostile}/contacts_1e29.csv
+  --edges 4 --radius 1e29 --json STDOUT "${cube_epsilon}")
+graspdb_cli_test(hostile_quality_long_normals 0 ARGS quality ${hostile}/contacts_long_normals.csv
+  --edges 4 --json STDOUT "${cube_epsilon}")
+graspdb_cli_test(hostile_quality_short_normals 0 ARGS quality ${hostile}/contacts_short_normals.csv
+  --edges 4 --json STDOUT "${cube_epsilon}")
+set(beyond "beyond the largest supported magnitude, 1e\\+30")
+graspdb_cli_test(hostile_quality_huge_positions 1 ARGS quality ${hostile}/contacts_1e40.csv
+  STDERR "contacts_1e40.csv: row 1: its wrench reaches [^ ]+ \\(\\|p - center\\| / radius = 1e\\+40, mu = 0.5\\): ${beyond}")
+graspdb_cli_test(hostile_quality_tiny_radius 1 ARGS quality ${contacts}/cube_faces.csv --radius 1e-300
+  STDERR "cube_faces.csv: row 1: its wrench reaches [^ ]+ \\(\\|p - center\\| / radius = 1e\\+300, mu = 0.5\\): ${beyond}")
+graspdb_cli_test(hostile_quality_huge_mu 1 ARGS quality ${hostile}/contacts_huge_mu.csv
+  STDERR "contacts_huge_mu.csv: row 1: its wrench reaches [^ ]+ \\(\\|p - center\\| / radius = 1, mu = 1e\\+40\\): ${beyond}")
