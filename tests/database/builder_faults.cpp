@@ -16,6 +16,7 @@
 #include "graspdb/database/detail/build_lock.hpp"
 #include "graspdb/database/store_check.hpp"
 #include "store_support.hpp"
+#include "support/error_message.hpp"
 
 namespace graspdb {
 namespace {
@@ -64,12 +65,7 @@ TEST_F(BuilderFaults, APendingJobWithGraspsIsRefusedNamingItAndNothingIsStoredTw
   {
     auto store = SqliteStore::open(db, OpenMode::read_write);
     QuietObserver quiet;
-    try {
-      build_database(fast_options(models()), store, quiet);
-      ADD_FAILURE() << "the build ran";
-    } catch (const Error& e) {
-      message = e.what();
-    }
+    message = error_message([&] { build_database(fast_options(models()), store, quiet); });
   }
   EXPECT_NE(message.find("build job 3 ("), std::string::npos) << message;
   EXPECT_NE(message.find("pending, yet " + std::to_string(of_job) +
@@ -93,12 +89,7 @@ TEST_F(BuilderFaults, AStoreAnotherBuildHoldsIsRefusedAtOnceNamingTheHolder) {
   {
     const detail::BuildLock other(db);
     QuietObserver quiet;
-    try {
-      build_database(fast_options(models()), store, quiet);
-      ADD_FAILURE() << "the build ran";
-    } catch (const Error& e) {
-      message = e.what();
-    }
+    message = error_message([&] { build_database(fast_options(models()), store, quiet); });
   }
   EXPECT_EQ(message.find(db.string() + ": in use by another build (pid " + std::to_string(getpid()) + " on "), 0u)
       << message;
