@@ -2,14 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One GoogleTest executable per module, `test_<module>`, from the files of its folder
-# (tests/<module>/ mirrors include/graspdb/<module>/). Its sources compile as unity batches of
-# a few files: the toolkit is header-only, so every translation unit parses and instantiates
-# much the same code, and a batch pays for that once. A file's helpers live in an anonymous
-# namespace and must not share a name with another file's of the same module.
+# (tests/<module>/ mirrors include/graspdb/<module>/). Its sources compile as one unity
+# translation unit: the toolkit is header-only, so every file parses, instantiates and emits
+# much the same code, and one unit per module pays for it once (GCC 12 -O3: 380 s of CPU for
+# the suite's units, against 643 s in batches of four files). A file's helpers live in an
+# anonymous namespace and must not share a name with another file's of the same module.
 # GRASPDB_TEST_FILTER, a regular expression on `<module>/<file stem>`, builds only the files it
 # matches (CI's ThreadSanitizer stage builds only the thread-count tests).
 set(GRASPDB_TEST_FILTER "" CACHE STRING "Build only the test files whose <module>/<stem> matches")
-set(GRASPDB_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit (1: none)")
+set(GRASPDB_TEST_UNITY_BATCH 0 CACHE STRING
+    "Test files per unity translation unit (0: the whole module; 1: no unity build)")
 include(support/suite_tests.cmake)
 file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/include/graspdb
      ${PROJECT_SOURCE_DIR}/include/graspdb/*)

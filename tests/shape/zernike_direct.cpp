@@ -20,7 +20,6 @@
 namespace graspdb {
 namespace {
 
-constexpr double pi = std::numbers::pi;
 
 // P_k^(a, b)(x) by the three-term recurrence (Abramowitz and Stegun 22.7.1).
 double jacobi(int k, double a, double b, double x) {
@@ -53,14 +52,14 @@ std::vector<std::complex<double>> direct_moments(const VoxelGrid& grid, const Un
         const double theta = r > 0.0 ? std::acos(std::clamp(y.z() / r, -1.0, 1.0)) : 0.0;
         const double phi = std::atan2(y.y(), y.x());
         for (const auto& [n, l] : basis.invariant_orders()) {
-          const double radial = std::sqrt(4.0 * pi * (2 * n + 3) / 3.0) * std::pow(r, l) *
+          const double radial = std::sqrt(4.0 * std::numbers::pi * (2 * n + 3) / 3.0) * std::pow(r, l) *
                                 jacobi((n - l) / 2, 0.0, l + 0.5, 2.0 * r * r - 1.0);
           for (int m = 0; m <= l; ++m) {
             const std::complex<double> harmonic =
                 std::sph_legendre(static_cast<unsigned>(l), static_cast<unsigned>(m), theta) *
                 std::polar(1.0, m * phi);
             omega[basis.moment_index(n, l, m)] +=
-                3.0 / (4.0 * pi) * w * radial * std::conj(harmonic);
+                3.0 / (4.0 * std::numbers::pi) * w * radial * std::conj(harmonic);
           }
         }
       }
