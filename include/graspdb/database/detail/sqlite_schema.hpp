@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The SQLite store's schema (version 1), its SQL statements, the column encodings shared by
-/// reading and writing, and the checks that open a file as a graspdb store or refuse it.
+/// The SQLite store's schema (version 2; a version-1 store is migrated), its SQL statements,
+/// the column encodings shared by reading and writing, and the checks that open a file as a
+/// graspdb store or refuse it.
 
 #include <sqlite3.h>
 
