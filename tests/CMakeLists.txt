@@ -47,6 +47,11 @@ if(TARGET test_hand)
   target_include_directories(test_hand PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 endif()
 
+# The exchange tests read the written JSON back with the CLI's reader (examples/cli/).
+if(TARGET test_exchange)
+  target_include_directories(test_exchange PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endif()
+
 # The builder's crash-safety test kills a real `graspdb build` process.
 if(TARGET test_database AND TARGET graspdb_cli)
   target_compile_definitions(test_database PRIVATE GRASPDB_CLI="$<TARGET_FILE:graspdb_cli>")

@@ -25,5 +25,6 @@ int run_merge(const Words& words);
 int run_build(const Words& words);
 int run_plan(const Words& words);
 int run_experiment(const Words& words);
+int run_export_grasps(const Words& words);
 
 }  // namespace graspdb::cli

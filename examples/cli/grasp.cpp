@@ -71,7 +71,7 @@ int run_grasp(const Words& words) {
       json.field("epsilon", q.epsilon).field("volume", q.volume);
       json.field("form_closure", q.form_closure).field("status", status_name(q.status));
       json.field("approach_distance", grasp.approach_distance).field("approach_contact", grasp.approach_contact);
-      json.field("collision_free", clear);
+      json.field("collision_free", clear).field("scale", scale);
       json.end_object();
       std::printf("%s\n", json.str().c_str());
       return 0;

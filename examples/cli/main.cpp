@@ -86,6 +86,15 @@ constexpr Subcommand subcommands[] = {
      graspdb::cli::run_export},
     {"import", "import DIR --db FILE [--json]",
      "Reads CGDB flat text into a new, empty database.", graspdb::cli::run_import},
+    {"export-grasps",
+     "export-grasps INPUT --format moveit|obj|ply --out DIR [--mesh FILE] [--frame ID] "
+     "[--hand-frame ID] [--touch ID1,ID2,...] [--json]",
+     "Exports the grasps of a result that graspdb eigengrasp, plan or grasp wrote with --json: "
+     "moveit writes DIR/grasps.yaml (one moveit_msgs/Grasp YAML document per grasp, poses in "
+     "frame ID, default object, metres) and DIR/grasps.json (the same messages); obj and ply "
+     "write one mesh per grasp, the object (the result's mesh, or --mesh FILE, at its scale) "
+     "with the hand posed at the grasp, metres, object frame.",
+     graspdb::cli::run_export_grasps},
     {"merge", "merge SHARD... --db FILE [--json]",
      "Combines shard databases into one, refusing conflicting rows.", graspdb::cli::run_merge},
     {"build",

@@ -161,6 +161,10 @@ int run_plan(const Words& words) {
       json.end_array();
       plan_statistics_json(json, r, models);
       json.field("k", options.k).field("tau", options.tau).field("seed", static_cast<std::int64_t>(options.seed));
+      // What the mesh was scaled by: a database model's rescale to graspable size (about its
+      // centre of mass), then --scale, so an export rebuilds the object the grasps were made on.
+      json.field("scale", scale);
+      if (known) json.field("rescale", known->rescale);
       json.end_object();
       std::printf("%s\n", json.str().c_str());
       return 0;

@@ -140,15 +140,16 @@ struct ThreeFingerGripper {
 
   /// Chain by chain, root to tip: B (scissor, proximal, distal), C (the same), A (proximal,
   /// distal). B's scissor row has ratio -1 and C's +1, so one DOF turns them apart.
+  /// Each joint is named for exports (`graspdb::named`), after its finger and link.
   static constexpr std::array<graspdb::JointSpec, joint_count> joints{{
-      detail::gripper_scissor(0, -1.0),
-      detail::gripper_finger(0, close_b)[0],
-      detail::gripper_finger(0, close_b)[1],
-      detail::gripper_scissor(1, 1.0),
-      detail::gripper_finger(1, close_c)[0],
-      detail::gripper_finger(1, close_c)[1],
-      detail::gripper_finger(2, close_a)[0],
-      detail::gripper_finger(2, close_a)[1],
+      graspdb::named(detail::gripper_scissor(0, -1.0), "b_scissor_joint"),
+      graspdb::named(detail::gripper_finger(0, close_b)[0], "b_proximal_joint"),
+      graspdb::named(detail::gripper_finger(0, close_b)[1], "b_distal_joint"),
+      graspdb::named(detail::gripper_scissor(1, 1.0), "c_scissor_joint"),
+      graspdb::named(detail::gripper_finger(1, close_c)[0], "c_proximal_joint"),
+      graspdb::named(detail::gripper_finger(1, close_c)[1], "c_distal_joint"),
+      graspdb::named(detail::gripper_finger(2, close_a)[0], "a_proximal_joint"),
+      graspdb::named(detail::gripper_finger(2, close_a)[1], "a_distal_joint"),
   }};
 
   /// Chain bases in the palm frame: translation (m) and row-major rotation. B and C are

@@ -16,6 +16,7 @@
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/geometry/principal_axes.hpp"
 #include "graspdb/geometry/revolution.hpp"
+#include "graspdb/geometry/shape_mesh.hpp"
 #include "graspdb/geometry/topology.hpp"
 #include "graspdb/geometry/transform.hpp"
 #include "graspdb/geometry/trimesh.hpp"
@@ -111,3 +112,8 @@
 #include "graspdb/database/records.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
+// exchange
+#include "graspdb/exchange/moveit_grasp.hpp"
+#include "graspdb/exchange/moveit_json.hpp"
+#include "graspdb/exchange/moveit_yaml.hpp"
+#include "graspdb/exchange/posed_hand_mesh.hpp"

@@ -5,7 +5,7 @@
 #
 # - A header of a module includes headers of its own module and of the modules before it,
 #   never after: core < geometry < collision < contact < quality < hand < shape < dataset <
-#   planner < database. testing/ may include any module; no module includes testing/. The
+#   planner < database < exchange. testing/ may include any module; no module includes testing/. The
 #   headers at the top level (graspdb.hpp, precompiled_hands.hpp) may include anything.
 # - Only a module's own headers include its detail/ headers (at any depth: geometry/io/detail/
 #   belongs to geometry).
@@ -20,7 +20,7 @@
 # how the checker's own test runs it on a tree of deliberate violations.
 cmake_minimum_required(VERSION 3.21)
 
-set(module_order core geometry collision contact quality hand shape dataset planner database)
+set(module_order core geometry collision contact quality hand shape dataset planner database exchange)
 list(JOIN module_order " < " order_text)
 
 if(NOT DEFINED INCLUDE_DIR OR NOT IS_DIRECTORY "${INCLUDE_DIR}/graspdb")

@@ -40,12 +40,16 @@ inline PlacedShape barrett_box(double x0, double x1, double y0, double y1, doubl
   return {Box(0.5 * barrett_mm * Vec3(x1 - x0, y1 - y0, z1 - z0)), offset};
 }
 
-/// The proximal and distal DH rows of one finger, driven by `dof`.
-constexpr std::array<JointSpec, 2> barrett_finger(int chain, int dof) {
-  return {JointSpec{chain, dof, 1.0, 5.0 * barrett_deg, 0.0, 70.0 * barrett_mm, 0.0, 0.0,
-                    144.0 * barrett_deg},
-          JointSpec{chain, dof, 1.0 / 3.0, 40.0 * barrett_deg, 0.0, 55.0 * barrett_mm, 0.0,
-                    0.0, 144.0 * barrett_deg}};
+/// The proximal and distal DH rows of one finger, driven by `dof`, with the names of the
+/// corresponding joints of the BH8-280 URDF (`finger_<n>_med_joint`, `finger_<n>_dist_joint`).
+constexpr std::array<JointSpec, 2> barrett_finger(int chain, int dof, std::string_view proximal,
+                                                  std::string_view distal) {
+  return {named(JointSpec{chain, dof, 1.0, 5.0 * barrett_deg, 0.0, 70.0 * barrett_mm, 0.0, 0.0,
+                          144.0 * barrett_deg},
+                proximal),
+          named(JointSpec{chain, dof, 1.0 / 3.0, 40.0 * barrett_deg, 0.0, 55.0 * barrett_mm,
+                          0.0, 0.0, 144.0 * barrett_deg},
+                distal)};
 }
 
 /// The registry name of the Barrett hand in material M.
@@ -82,18 +86,22 @@ struct Barrett {
 
   /// Chain 0 (F1), chain 1 (F2): spread knuckle, proximal, distal; chain 2 (thumb F3):
   /// proximal, distal. The knuckles' alpha has opposite signs, so spread swings F1 toward
-  /// +x and F2 toward -x.
+  /// +x and F2 toward -x. Joint names are the BH8-280 URDF's (`bhand_model.urdf`): its
+  /// `finger_<n>_prox_joint` turns the knuckle (the spread), `_med_joint` the proximal link,
+  /// `_dist_joint` the distal link; the thumb has no knuckle joint.
   static constexpr std::array<JointSpec, joint_count> joints{{
-      {0, 0, 1.0, 90.0 * detail::barrett_deg, 0.0, 50.0 * detail::barrett_mm,
-       -90.0 * detail::barrett_deg, 0.0, std::numbers::pi},
-      detail::barrett_finger(0, 1)[0],
-      detail::barrett_finger(0, 1)[1],
-      {1, 0, 1.0, 90.0 * detail::barrett_deg, 0.0, 50.0 * detail::barrett_mm,
-       90.0 * detail::barrett_deg, 0.0, std::numbers::pi},
-      detail::barrett_finger(1, 2)[0],
-      detail::barrett_finger(1, 2)[1],
-      detail::barrett_finger(2, 3)[0],
-      detail::barrett_finger(2, 3)[1],
+      named({0, 0, 1.0, 90.0 * detail::barrett_deg, 0.0, 50.0 * detail::barrett_mm,
+             -90.0 * detail::barrett_deg, 0.0, std::numbers::pi},
+            "finger_1_prox_joint"),
+      detail::barrett_finger(0, 1, "finger_1_med_joint", "finger_1_dist_joint")[0],
+      detail::barrett_finger(0, 1, "finger_1_med_joint", "finger_1_dist_joint")[1],
+      named({1, 0, 1.0, 90.0 * detail::barrett_deg, 0.0, 50.0 * detail::barrett_mm,
+             90.0 * detail::barrett_deg, 0.0, std::numbers::pi},
+            "finger_2_prox_joint"),
+      detail::barrett_finger(1, 2, "finger_2_med_joint", "finger_2_dist_joint")[0],
+      detail::barrett_finger(1, 2, "finger_2_med_joint", "finger_2_dist_joint")[1],
+      detail::barrett_finger(2, 3, "finger_3_med_joint", "finger_3_dist_joint")[0],
+      detail::barrett_finger(2, 3, "finger_3_med_joint", "finger_3_dist_joint")[1],
   }};
 
   /// F1 at T(25, 0, -1) Ry(180 deg), F2 at T(-25, 0, -1), the thumb at

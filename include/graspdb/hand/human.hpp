@@ -122,6 +122,14 @@ constexpr std::array<JointSpec, 4> human_finger(int chain, double abduction, dou
           flexion(d + 1, a1), flexion(d + 2, a2), flexion(d + 3, a3)};
 }
 
+/// The joints' names: each joint follows the DOF of the same index, and is named after it.
+inline constexpr std::array<std::string_view, 20> human_joint_names{
+    "index_abduction_joint",  "index_mcp_joint",  "index_pip_joint",  "index_dip_joint",
+    "middle_abduction_joint", "middle_mcp_joint", "middle_pip_joint", "middle_dip_joint",
+    "ring_abduction_joint",   "ring_mcp_joint",   "ring_pip_joint",   "ring_dip_joint",
+    "pinky_abduction_joint",  "pinky_mcp_joint",  "pinky_pip_joint",  "pinky_dip_joint",
+    "thumb_cmc_0_joint",      "thumb_cmc_1_joint", "thumb_mcp_joint", "thumb_ip_joint"};
+
 /// A rigid DOF with limits in degrees.
 constexpr DofSpec human_dof(std::string_view name, double lower, double upper, double velocity) {
   return {name, lower * human_deg, upper * human_deg, velocity, DofKind::rigid};
@@ -233,6 +241,7 @@ struct Human {
 
   /// Chains 0-3 (index, middle, ring, pinky): joints 4c (abduction) to 4c + 3 (DIP), driven
   /// by DOFs 4c to 4c + 3. Chain 4 (thumb): joints 16-19, `theta = q + 0, 49.5, 5, 85 deg`.
+  /// Each joint drives one DOF and is named after it (`index_mcp_joint`).
   static constexpr std::array<JointSpec, joint_count> joints = [] {
     using detail::human_deg, detail::human_mm;
     const std::array<std::array<JointSpec, 4>, 4> fingers{
@@ -249,6 +258,7 @@ struct Human {
              -50.0 * human_deg, 25.0 * human_deg};
     j[18] = {4, 18, 1.0, 5.0 * human_deg, 0.0, 40.7638 * human_mm, 0.0, 0.0, 90.0 * human_deg};
     j[19] = {4, 19, 1.0, 85.0 * human_deg, 0.0, 0.0, 90.0 * human_deg, 0.0, 100.0 * human_deg};
+    for (std::size_t k = 0; k < j.size(); ++k) j[k].name = detail::human_joint_names[k];
     return j;
   }();
 

@@ -42,7 +42,9 @@ enum class JointKind { revolute, prismatic };
 /// One joint: a DH row `Rz(theta) Tz(d) Tx(a) Rx(alpha)` (metres, radians) after the previous
 /// joint of its chain (or the chain's base), with `theta = ratio * q + offset` for a revolute
 /// joint and `d = d + ratio * q` for a prismatic one (then `offset` is added to theta as a
-/// constant). Limits are on the joint value `ratio * q`.
+/// constant). Limits are on the joint value `ratio * q`. `name` is the joint's name where the
+/// hand is described elsewhere (its URDF, a MoveIt configuration): exports name the joint
+/// values by it. It comes last, so a row written without it still reads as before.
 struct JointSpec {
   int chain = 0;
   int dof = 0;
@@ -54,7 +56,14 @@ struct JointSpec {
   double lower = 0.0;
   double upper = 0.0;
   JointKind kind = JointKind::revolute;
+  std::string_view name{};
 };
+
+/// `joint` with its `name` set: names a row written positionally, `named(JointSpec{...}, "j")`.
+constexpr JointSpec named(JointSpec joint, std::string_view name) noexcept {
+  joint.name = name;
+  return joint;
+}
 
 /// A finger chain: its base in the palm frame, as a translation (m) and a row-major rotation.
 struct ChainSpec {

@@ -32,6 +32,9 @@
 ///   `sphere_starts`) develops (`develop_grasp`) into a form-closure grasp that does not
 ///   interpenetrate the sphere.
 ///
+/// - `JointsHaveUniqueNames`: every joint has a name (`JointSpec::name`), no two the same,
+///   so exports (a MoveIt grasp's `joint_names`) can name each joint value.
+///
 /// The spheres are sized to the hand: their radii are fractions of `hand_reach`, so the
 /// battery runs unchanged on hands of any size. Each test takes well under a second on the
 /// shipped hands.
@@ -45,7 +48,9 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "graspdb/collision/closest_point.hpp"
@@ -433,11 +438,22 @@ TYPED_TEST_P(HandBattery, FindsAFormClosureGraspOfASphere) {
   ADD_FAILURE() << "no start developed into a form-closure grasp of a sphere";
 }
 
+TYPED_TEST_P(HandBattery, JointsHaveUniqueNames) {
+  const auto& hand = this->hand_;
+  std::set<std::string_view> names;
+  for (int j = 0; j < graspdb::Hand<TypeParam>::joint_count; ++j) {
+    const std::string_view name = hand.joint(j).name;
+    EXPECT_FALSE(name.empty()) << "joint " << j << " has no name";
+    EXPECT_TRUE(names.insert(name).second || name.empty())
+        << "joint " << j << " repeats the name " << name;
+  }
+}
+
 REGISTER_TYPED_TEST_SUITE_P(HandBattery, OpenPosturesAreFreeOfSelfCollision,
                             ChainsAreContiguousInAnyPosture, EigengraspsRoundTripInsideTheLimits,
                             PosturesRespectTheLimits, AutograspAgreesWithTheFixedStepClosure,
                             ContactsLieOnTheSurfaceWithInwardNormals,
-                            FindsAFormClosureGraspOfASphere);
+                            FindsAFormClosureGraspOfASphere, JointsHaveUniqueNames);
 
 /// Instantiates the hand battery as `name` for the hand policies that follow (see the file
 /// comment). Use it once per name, in any namespace.

@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "graspdb/core/types.hpp"
@@ -56,12 +57,13 @@ inline bool hull_make_face(std::span<const Vec3> p, std::uint32_t a, std::uint32
   return true;
 }
 
-/// The hull's vertex graph, or nullopt when the points are coplanar within the tolerance
-/// (1e-10 of the coordinate scale) or rounding made the construction inconsistent; callers
-/// then fall back to scanning every point. Points within the tolerance of the hull's
-/// surface are not reported as vertices, so a climbed support is short of the true one by
-/// at most that tolerance.
-inline std::optional<HullGraph> hull_graph(std::span<const Vec3> p) {
+/// The hull's faces by quickhull (those with `alive` set; each wound counter-clockwise seen
+/// from outside, its `normal` outward), or nullopt when the points are coplanar within the
+/// tolerance (1e-10 of the coordinate scale) or rounding made the construction inconsistent;
+/// callers then fall back to scanning every point. Points within the tolerance of the hull's
+/// surface are not hull vertices, so a climbed support is short of the true one by at most
+/// that tolerance.
+inline std::optional<std::vector<HullFace>> hull_faces(std::span<const Vec3> p) {
   const std::size_t n = p.size();
   if (n < 4 || n >= std::numeric_limits<std::int32_t>::max()) return std::nullopt;
   double scale = 0.0;
@@ -253,10 +255,17 @@ inline std::optional<HullGraph> hull_graph(std::span<const Vec3> p) {
     }
   }
 
+  return std::optional<std::vector<HullFace>>(std::move(faces));
+}
+
+/// The vertex graph of the hull of `p` (see `hull_faces` for when it is nullopt).
+inline std::optional<HullGraph> hull_graph(std::span<const Vec3> p) {
+  const std::optional<std::vector<HullFace>> faces = hull_faces(p);
+  if (!faces) return std::nullopt;
   HullGraph graph;
-  std::vector<std::int32_t> position(n, -1);
+  std::vector<std::int32_t> position(p.size(), -1);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  for (const HullFace& face : faces) {
+  for (const HullFace& face : *faces) {
     if (!face.alive) continue;
     for (std::size_t k = 0; k < 3; ++k) {
       for (std::uint32_t v : {face.v[k], face.v[(k + 1) % 3]}) {

@@ -1,0 +1,186 @@
+// graspdb export-grasps INPUT --format moveit|obj|ply --out DIR [--mesh FILE] [--frame ID]
+// [--hand-frame ID] [--touch ID1,ID2] [--json]: the grasps of a result that `graspdb eigengrasp`,
+// `plan` or `grasp` wrote with --json (grasp_result.hpp), for other tools.
+//
+// - moveit: DIR/grasps.yaml, one `moveit_msgs/Grasp` YAML document per grasp (the form
+//   `rostopic echo` prints), and DIR/grasps.json, the same messages as a JSON array
+//   (exchange/moveit_grasp.hpp says how each field is filled). Poses are in the frame --frame
+//   (default `object`: the object frame graspdb's poses are in, metres); approach directions in
+//   the palm's frame --hand-frame (default: the hand's palm link name); --touch lists the
+//   objects the hand may touch (`allowed_touch_objects`).
+// - obj, ply: DIR/grasp_000.obj (or .ply, binary little-endian), ... one per grasp, best first
+//   as in INPUT: the object at the scale it was planned at and the hand's links posed at the
+//   grasp (exchange/posed_hand_mesh.hpp), in metres in the object frame. The object's mesh is
+//   the result's `mesh` (the path as it was given to the planner), or --mesh FILE.
+//
+// Every file is written into a new directory beside DIR first and moved into place only when
+// all are written, so a failure leaves nothing half-written behind.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "grasp_result.hpp"
+#include "json.hpp"
+#include "scaled_mesh.hpp"
+#include "graspdb/core/error.hpp"
+#include "graspdb/core/file_bytes.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
+#include "graspdb/exchange/moveit_grasp.hpp"
+#include "graspdb/exchange/moveit_json.hpp"
+#include "graspdb/exchange/moveit_yaml.hpp"
+#include "graspdb/exchange/posed_hand_mesh.hpp"
+#include "graspdb/geometry/io/load_mesh.hpp"
+#include "graspdb/geometry/io/obj.hpp"
+#include "graspdb/geometry/io/ply.hpp"
+#include "graspdb/hand/registry.hpp"
+
+namespace graspdb::cli {
+
+namespace {
+
+/// One output file: its name in DIR and its bytes.
+using ExportFile = std::pair<std::string, std::string>;
+
+/// The object's mesh as the result's grasps were planned on: a database model's `rescale`
+/// first, then `scale`, each about the centre of mass (as `graspdb plan` and `grasp` did).
+TriMesh exported_object_mesh(const std::string& path, double scale, double rescale) {
+  if (rescale == 1.0) return load_scaled_mesh(path, scale);
+  try {
+    return scaled_model_mesh(load_mesh(path), rescale, scale);
+  } catch (const Error& e) {
+    if (e.input() == path) throw;
+    throw error_of(path, "at rescale " + std::to_string(rescale), e);
+  }
+}
+
+/// Writes `files` into the directory `out` (created, or already a directory whose files of the
+/// same names are replaced) through a new directory beside it, so that either every file is
+/// in place or, on failure, nothing was changed. Throws `Error` naming `out`.
+void write_export_directory(const std::string& out_text, const std::vector<ExportFile>& files) {
+  namespace fs = std::filesystem;
+  fs::path out = fs::path(out_text).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();
+  std::error_code ec;
+  const fs::file_status status = fs::status(out, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) throw Error(out_text, "--out", "exists and is not a directory");
+  fs::path parent = out.parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec)) {
+    throw Error(out_text, "--out", "cannot be created: " + parent.string() + " is not a directory");
+  }
+  fs::path staging;
+  for (int attempt = 0;; ++attempt) {
+    staging = parent / ("." + out.filename().string() + ".partial-" + std::to_string(getpid()) + "-" +
+                        std::to_string(attempt));
+    if (fs::create_directory(staging, ec)) break;
+    if (ec) throw Error(out_text, "--out", "cannot create a directory beside it: " + ec.message());
+    if (attempt == 100) throw Error(out_text, "--out", "cannot find a free name for a directory beside it");
+  }
+  try {
+    for (const auto& [name, bytes] : files) write_file_bytes(staging / name, bytes);
+    if (!fs::exists(out)) {
+      fs::rename(staging, out);
+      return;
+    }
+    for (const auto& [name, bytes] : files) fs::rename(staging / name, out / name);
+    fs::remove(staging);
+  } catch (const Error& e) {
+    fs::remove_all(staging, ec);
+    throw Error(out_text, "--out", e.reason());
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(staging, ec);
+    throw Error(out_text, "--out", e.code().message());
+  }
+}
+
+/// "grasp_007" for grasp 7: file names and MoveIt ids sort in rank order.
+std::string export_grasp_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "grasp_%03zu", index);
+  return name;
+}
+
+}  // namespace
+
+int run_export_grasps(const Words& words) {
+  const Arguments args(words, {"--format", "--out", "--mesh", "--frame", "--hand-frame", "--touch"}, {});
+  args.expect_positionals(1);
+  const std::string input = args.positional(0, "INPUT");
+  const auto format = args.value("--format");
+  if (!format) throw UsageError("missing --format moveit|obj|ply");
+  if (*format != "moveit" && *format != "obj" && *format != "ply") {
+    throw UsageError("--format must be moveit, obj or ply, got '" + *format + "'");
+  }
+  const auto out = args.value("--out");
+  if (!out) throw UsageError("missing --out DIR");
+  if (out->empty()) throw UsageError("--out must name a directory");
+  MoveItOptions moveit;
+  moveit.frame_id = args.value("--frame").value_or("object");
+  if (moveit.frame_id.empty()) throw UsageError("--frame must not be empty");
+  moveit.hand_frame_id = args.value("--hand-frame").value_or("");
+  if (args.has("--touch")) moveit.allowed_touch_objects = *args.list("--touch");
+
+  const GraspResult result = read_grasp_result(input);
+  std::vector<ExportFile> files;
+  std::string mesh_path;
+  with_hand(result.hand, [&](const auto& hand) {
+    if (*format == "moveit") {
+      std::vector<MoveItGrasp> messages;
+      for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+        messages.push_back(moveit_grasp(hand, result.grasps[i], export_grasp_name(i), moveit,
+                                        input + " grasps." + std::to_string(i)));
+      }
+      files.emplace_back("grasps.yaml", format_moveit_yaml(messages));
+      files.emplace_back("grasps.json", format_moveit_json(messages));
+      return 0;
+    }
+    if (const auto mesh = args.value("--mesh")) {
+      mesh_path = *mesh;
+    } else if (result.mesh) {
+      mesh_path = *result.mesh;
+    } else {
+      throw Error(input, "mesh", "the result names no mesh: give --mesh FILE");
+    }
+    const TriMesh object = exported_object_mesh(mesh_path, result.scale, result.rescale);
+    const HandShapeMeshes meshes(hand);
+    for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+      const TriMesh scene = grasp_scene_mesh(object, meshes, hand, result.grasps[i],
+                                             input + " grasps." + std::to_string(i));
+      if (*format == "obj") {
+        files.emplace_back(export_grasp_name(i) + ".obj", format_obj(scene));
+      } else {
+        files.emplace_back(export_grasp_name(i) + ".ply", format_ply(scene));
+      }
+    }
+    return 0;
+  });
+  write_export_directory(*out, files);
+
+  if (args.json()) {
+    JsonWriter json;
+    json.begin_object();
+    json.field("input", input).field("format", *format).field("out", *out);
+    json.field("hand", result.hand).field("grasps", result.grasps.size());
+    if (!mesh_path.empty()) json.field("mesh", mesh_path).field("scale", result.scale);
+    if (*format == "moveit") json.field("frame", moveit.frame_id);
+    json.key("files").begin_array();
+    for (const auto& [name, bytes] : files) json.value(name);
+    json.end_array();
+    json.end_object();
+    std::printf("%s\n", json.str().c_str());
+    return 0;
+  }
+  std::printf("wrote %zu grasps of %s as %s to %s (%zu files)\n", result.grasps.size(),
+              result.hand.c_str(), format->c_str(), out->c_str(), files.size());
+  return 0;
+}
+
+}  // namespace graspdb::cli

@@ -1,0 +1,3 @@
+#pragma once
+#include "graspdb/core/types.hpp"
+#include "graspdb/exchange/moveit.hpp"

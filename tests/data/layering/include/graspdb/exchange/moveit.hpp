@@ -1,0 +1,3 @@
+#pragma once
+#include "graspdb/database/records.hpp"
+#include "graspdb/planner/grasp.hpp"
