@@ -14,6 +14,13 @@ foreach(case grasp:moveit grasp:obj grasp:ply eigengrasp:moveit eigengrasp:ply)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/export_round_trip.cmake)
   set_tests_properties(cli.export_grasps_${source}_${format} PROPERTIES LABELS cli)
 endforeach()
+# plan.cmake's database: a result with `rescale` (a model of the database).
+add_test(NAME cli.export_grasps_plan_ply
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:graspdb_cli> -DDATA=${data}
+                 -DWORK=${export_work}/plan_ply -DSOURCE=plan -DFORMAT=ply -DPLAN_DB=${plan_db}
+                 -DPLAN_MODEL=${plan_models}/m1.off
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/export_round_trip.cmake)
+set_tests_properties(cli.export_grasps_plan_ply PROPERTIES LABELS cli FIXTURES_REQUIRED cli_plan_db)
 
 # A result without a mesh exports as MoveIt messages (no mesh needed), and as meshes with --mesh.
 graspdb_cli_test(export_grasps_no_mesh_moveit 0 ARGS export-grasps ${exports}/no_mesh.json --format moveit
@@ -40,6 +47,9 @@ graspdb_export_refused(unknown_hand
 graspdb_export_refused(wrong_count
   "short_position.json: grasps.0.pregrasp.position \\(line 2\\): expected 3 numbers, got 2\n$"
   export-grasps ${exports}/short_position.json --format ply)
+graspdb_export_refused(wrong_type
+  "wrong_type.json: grasps \\(line 2\\): expected an array of grasps\n$"
+  export-grasps ${exports}/wrong_type.json --format obj)
 graspdb_export_refused(truncated
   "truncated.json: line 2 column 1: expected a value, found the end of the input\n$"
   export-grasps ${exports}/truncated.json --format moveit)

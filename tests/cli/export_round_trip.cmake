@@ -1,19 +1,28 @@
 # graspdb export-grasps on a real result: plans with `graspdb grasp` or `graspdb eigengrasp`
-# (--json) on the bundled sphere at a 4 cm radius, exports the result, and checks what was
-# written against the result.
-#   -DCLI=exe -DDATA=examples/data -DWORK=dir -DSOURCE=grasp|eigengrasp -DFORMAT=moveit|obj|ply
+# (--json) on the bundled sphere at a 4 cm radius, or with `graspdb plan` on a model of a
+# database (rescaled to graspable size), exports the result, and checks what was written
+# against the result.
+#   -DCLI=exe -DDATA=examples/data -DWORK=dir -DSOURCE=grasp|eigengrasp|plan -DFORMAT=moveit|obj|ply
+#   [-DPLAN_DB=file -DPLAN_MODEL=mesh] (for plan)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+set(mesh_file ${DATA}/sphere.off)
+set(scale_pattern "\"scale\":0.08[,}]")
 if(SOURCE STREQUAL "grasp")
-  set(plan grasp ${DATA}/sphere.off --scale 0.08 --hand barrett-rubber --pose 0,0,0.2,0,1,0,0 --eigen 0,-2)
+  set(plan grasp ${mesh_file} --scale 0.08 --hand barrett-rubber --pose 0,0,0.2,0,1,0,0 --eigen 0,-2)
+elseif(SOURCE STREQUAL "eigengrasp")
+  set(plan eigengrasp ${mesh_file} --scale 0.08 --hand barrett-rubber --grasps 2 --seed 3 --no-polish)
 else()
-  set(plan eigengrasp ${DATA}/sphere.off --scale 0.08 --hand barrett-rubber --grasps 2 --seed 3 --no-polish)
+  set(mesh_file ${PLAN_MODEL})
+  set(plan plan ${mesh_file} --db ${PLAN_DB} --hand barrett-rubber --k 3 --max-grasps 2)
+  set(scale_pattern "\"scale\":1,\"rescale\":[0-9.e-]+}")
 endif()
 execute_process(COMMAND ${CLI} ${plan} --json RESULT_VARIABLE status OUTPUT_VARIABLE result ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "graspdb ${SOURCE}: exit ${status}\n${err}")
 endif()
-if(NOT result MATCHES "\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*sphere.off\"" OR NOT result MATCHES "\"scale\":0.08[,}]")
+get_filename_component(mesh_name ${mesh_file} NAME)
+if(NOT result MATCHES "\"hand\":\"barrett-rubber\",\"mesh\":\"[^\"]*${mesh_name}\"" OR NOT result MATCHES "${scale_pattern}")
   message(FATAL_ERROR "the result does not name its hand, mesh and scale:\n${result}")
 endif()
 file(WRITE "${WORK}/result.json" "${result}")
@@ -71,8 +80,8 @@ if(FORMAT STREQUAL "moveit")
     message(FATAL_ERROR "grasps.json: ${messages} messages, frame ${frame}, joint ${joint}, quality ${quality} (epsilon ${epsilon})")
   endif()
 else()
-  # Each file holds the sphere and the hand's nine link boxes (8 corners each).
-  execute_process(COMMAND ${CLI} massprops ${DATA}/sphere.off --json OUTPUT_VARIABLE sphere)
+  # Each file holds the object and the hand's nine link boxes (8 corners each).
+  execute_process(COMMAND ${CLI} massprops ${mesh_file} --json OUTPUT_VARIABLE sphere)
   string(REGEX MATCH "\"vertices\":([0-9]+)" found "${sphere}")
   math(EXPR expected "${CMAKE_MATCH_1} + 72")
   math(EXPR last "${count} - 1")
