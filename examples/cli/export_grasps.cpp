@@ -1,5 +1,5 @@
 // graspdb export-grasps INPUT --format moveit|obj|ply --out DIR [--mesh FILE] [--frame ID]
-// [--hand-frame ID] [--touch ID1,ID2] [--json]: the grasps of a result that `graspdb eigengrasp`,
+// [--hand-frame ID] [--touch ID1,ID2] [--approach D] [--json]: the grasps of a result that `graspdb eigengrasp`,
 // `plan` or `grasp` wrote with --json (grasp_result.hpp), for other tools.
 //
 // - moveit: DIR/grasps.yaml, one `moveit_msgs/Grasp` YAML document per grasp (the form
@@ -7,7 +7,8 @@
 //   (exchange/moveit_grasp.hpp says how each field is filled). Poses are in the frame --frame
 //   (default `object`: the object frame graspdb's poses are in, metres); approach directions in
 //   the palm's frame --hand-frame (default: the hand's palm link name); --touch lists the
-//   objects the hand may touch (`allowed_touch_objects`).
+//   objects the hand may touch (`allowed_touch_objects`); --approach D makes the approach's and
+//   retreats' desired distance at least D metres (their minimum stays the checked distance).
 // - obj, ply: DIR/grasp_000.obj (or .ply, binary little-endian), ... one per grasp, best first
 //   as in INPUT: the object at the scale it was planned at and the hand's links posed at the
 //   grasp (exchange/posed_hand_mesh.hpp), in metres in the object frame. The object's mesh is
@@ -111,7 +112,7 @@ std::string export_grasp_name(std::size_t index) {
 }  // namespace
 
 int run_export_grasps(const Words& words) {
-  const Arguments args(words, {"--format", "--out", "--mesh", "--frame", "--hand-frame", "--touch"}, {});
+  const Arguments args(words, {"--format", "--out", "--mesh", "--frame", "--hand-frame", "--touch", "--approach"}, {});
   args.expect_positionals(1);
   const std::string input = args.positional(0, "INPUT");
   const auto format = args.value("--format");
@@ -127,6 +128,8 @@ int run_export_grasps(const Words& words) {
   if (moveit.frame_id.empty()) throw UsageError("--frame must not be empty");
   moveit.hand_frame_id = args.value("--hand-frame").value_or("");
   if (args.has("--touch")) moveit.allowed_touch_objects = *args.list("--touch");
+  moveit.approach_standoff = args.number("--approach", 0.0);
+  if (!(moveit.approach_standoff >= 0.0)) throw UsageError("--approach must be non-negative");
 
   const GraspResult result = read_grasp_result(input);
   std::vector<ExportFile> files;

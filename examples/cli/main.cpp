@@ -88,7 +88,7 @@ constexpr Subcommand subcommands[] = {
      "Reads CGDB flat text into a new, empty database.", graspdb::cli::run_import},
     {"export-grasps",
      "export-grasps INPUT --format moveit|obj|ply --out DIR [--mesh FILE] [--frame ID] "
-     "[--hand-frame ID] [--touch ID1,ID2,...] [--json]",
+     "[--hand-frame ID] [--touch ID1,ID2,...] [--approach D] [--json]",
      "Exports the grasps of a result that graspdb eigengrasp, plan or grasp wrote with --json: "
      "moveit writes DIR/grasps.yaml (one moveit_msgs/Grasp YAML document per grasp, poses in "
      "frame ID, default object, metres) and DIR/grasps.json (the same messages); obj and ply "

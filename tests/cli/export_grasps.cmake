@@ -24,7 +24,7 @@ set_tests_properties(cli.export_grasps_plan_ply PROPERTIES LABELS cli FIXTURES_R
 
 # A result without a mesh exports as MoveIt messages (no mesh needed), and as meshes with --mesh.
 graspdb_cli_test(export_grasps_no_mesh_moveit 0 ARGS export-grasps ${exports}/no_mesh.json --format moveit
-  --out ${export_work}/no_mesh_moveit --frame world --hand-frame bh_base_link --touch mug,table --json
+  --out ${export_work}/no_mesh_moveit --frame world --hand-frame bh_base_link --touch mug,table --approach 0.1 --json
   STDOUT "\"grasps\":1,\"frame\":\"world\",\"files\":\\[\"grasps.yaml\",\"grasps.json\"\\]")
 graspdb_cli_test(export_grasps_with_mesh_flag 0 ARGS export-grasps ${exports}/no_mesh.json --format obj
   --mesh ${data}/cube.off --out ${export_work}/with_mesh_flag
@@ -69,6 +69,8 @@ graspdb_cli_test(export_grasps_unknown_format 2 ARGS export-grasps ${exports}/no
   --out ${export_work}/never STDERR "--format must be moveit, obj or ply, got 'stl'\nusage: graspdb export-grasps INPUT")
 graspdb_cli_test(export_grasps_no_format 2 ARGS export-grasps ${exports}/no_mesh.json --out ${export_work}/never
   STDERR "missing --format moveit\\|obj\\|ply")
+graspdb_cli_test(export_grasps_bad_approach 2 ARGS export-grasps ${exports}/no_mesh.json --format moveit
+  --out ${export_work}/never --approach -1 STDERR "--approach must be non-negative")
 graspdb_cli_test(export_grasps_no_out 2 ARGS export-grasps ${exports}/no_mesh.json --format moveit
   STDERR "missing --out DIR")
 graspdb_cli_test(export_grasps_no_input 2 ARGS export-grasps --format moveit --out ${export_work}/never

@@ -88,6 +88,24 @@ TEST(MoveItGrasp, ApproachesAlongTheApproachAxisOverThePregraspDistance) {
   EXPECT_TRUE(m.allowed_touch_objects.empty());
 }
 
+TEST(MoveItGrasp, AStandoffRaisesOnlyTheDesiredDistance) {
+  const auto& hand = shared_hand<test::ExchangeHand>();
+  Grasp g = test::exchange_grasp();
+  g.pregrasp_pose = g.grasp_pose;  // closed where it was placed, as the eigengrasp planner does
+  MoveItOptions options;
+  EXPECT_EQ(moveit_grasp(hand, g, "g", options, "test").pre_grasp_approach.desired_distance, 0.0);
+  options.approach_standoff = 0.08;
+  const MoveItGrasp m = moveit_grasp(hand, g, "g", options, "test");
+  EXPECT_EQ(m.pre_grasp_approach.desired_distance, 0.08);
+  EXPECT_EQ(m.pre_grasp_approach.min_distance, 0.0);
+  EXPECT_EQ(m.post_grasp_retreat.desired_distance, 0.08);
+  // A longer checked approach is kept.
+  const Grasp far = test::exchange_grasp();
+  const double travelled = (far.grasp_pose.translation() - far.pregrasp_pose.translation()).norm();
+  options.approach_standoff = 0.5 * travelled;
+  EXPECT_EQ(moveit_grasp(hand, far, "g", options, "test").pre_grasp_approach.desired_distance, travelled);
+}
+
 TEST(MoveItGrasp, RefusesAGraspOfAnotherSizeNamingTheKey) {
   const auto& hand = shared_hand<test::ExchangeHand>();
   Grasp g = test::exchange_grasp();

@@ -15,12 +15,15 @@
 ///   palm frame (header `hand_frame_id`). Its distances come from the pre-grasp to grasp offset:
 ///   `desired_distance` = `min_distance` = the distance between the two palm positions, since
 ///   the pre-grasp is where graspdb checked the hand free of the object and a shorter approach
-///   would start from a pose it never checked (0 when the hand closed where it was placed).
+///   would start from a pose it never checked (0 when the hand closed where it was placed, as
+///   the eigengrasp planner's grasps do). `approach_standoff` raises `desired_distance` to at
+///   least its value, leaving `min_distance` the checked distance.
 /// - `post_grasp_retreat` and `post_place_retreat`: back the way the hand came, the reversed
-///   approach axis in the palm frame over the same distance.
+///   approach axis in the palm frame over the same distances.
 /// - `grasp_quality`: the grasp's epsilon (Ferrari-Canny, torques scaled by 1/r).
 /// - `max_contact_force`: 0 (MoveIt: no limit); `allowed_touch_objects`: as given.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,6 +76,8 @@ struct MoveItOptions {
   std::string hand_frame_id;
   /// `time_from_start` of both postures (s).
   double posture_time = 0.5;
+  /// The least `desired_distance` of the approach and the retreats (m).
+  double approach_standoff = 0.0;
   std::vector<std::string> allowed_touch_objects;
 };
 
@@ -114,9 +119,10 @@ MoveItGrasp moveit_grasp(const Hand<H>& hand, const Grasp& g, std::string id,
 
   const double distance = (m.grasp_pose.translation() - pre_palm.translation()).norm();
   const Vec3 approach = hand.approach_direction().normalized();
-  m.pre_grasp_approach = {hand_frame, approach, distance, distance};
+  const double desired = std::max(distance, options.approach_standoff);
+  m.pre_grasp_approach = {hand_frame, approach, desired, distance};
   // 0 - a, not -a: a zero component stays +0 rather than printing as -0.
-  m.post_grasp_retreat = {hand_frame, Vec3::Zero() - approach, distance, distance};
+  m.post_grasp_retreat = {hand_frame, Vec3::Zero() - approach, desired, distance};
   m.post_place_retreat = m.post_grasp_retreat;
   m.max_contact_force = 0.0;
   m.allowed_touch_objects = options.allowed_touch_objects;
