@@ -26,5 +26,6 @@ int run_build(const Words& words);
 int run_plan(const Words& words);
 int run_experiment(const Words& words);
 int run_export_grasps(const Words& words);
+int run_view(const Words& words);
 
 }  // namespace graspdb::cli

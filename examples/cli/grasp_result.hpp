@@ -14,12 +14,22 @@
 #include <vector>
 
 #include "json_reader.hpp"
+#include "scaled_mesh.hpp"
+#include "graspdb/dataset/graspable_size.hpp"
+#include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/contact/contact.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/planner/grasp.hpp"
 
 namespace graspdb::cli {
+
+/// Where a database planner's grasp came from (a `graspdb plan` grasp's `neighbour`): the
+/// neighbour model's name and the scale of its version the grasp was stored on.
+struct GraspOrigin {
+  std::string neighbour;
+  double scale = 1.0;
+};
 
 struct GraspResult {
   std::string hand;
@@ -28,6 +38,8 @@ struct GraspResult {
   double scale = 1.0;
   double rescale = 1.0;
   std::vector<Grasp> grasps;
+  /// Per grasp, in the same order: its origin, nullopt for a grasp no neighbour gave.
+  std::vector<std::optional<GraspOrigin>> origins;
 };
 
 namespace result_reading {
@@ -153,6 +165,17 @@ Grasp read_grasp(const Reader& r, const Hand<H>& hand, const JsonValue& g, const
   return out;
 }
 
+/// The `neighbour` of a `graspdb plan` grasp, nullopt when `g` has none.
+inline std::optional<GraspOrigin> read_origin(const Reader& r, const JsonValue& g, const std::string& path) {
+  const JsonValue* n = g.find("neighbour");
+  if (!n) return std::nullopt;
+  if (n->kind != JsonValue::Kind::object) r.fail(path + ".neighbour", *n, "expected an object");
+  GraspOrigin out;
+  out.neighbour = r.text(r.member(*n, path + ".neighbour.", "name"), path + ".neighbour.name");
+  out.scale = r.finite(r.member(*n, path + ".neighbour.", "scale"), path + ".neighbour.scale");
+  return out;
+}
+
 }  // namespace result_reading
 
 /// The result in the JSON file at `path` (see the file comment). Throws `graspdb::Error` naming
@@ -185,14 +208,30 @@ inline GraspResult read_grasp_result(const std::string& path) {
     if (grasps) {
       if (grasps->kind != JsonValue::Kind::array) r.fail("grasps", *grasps, "expected an array of grasps");
       for (std::size_t i = 0; i < grasps->items.size(); ++i) {
-        out.grasps.push_back(result_reading::read_grasp(r, hand, grasps->items[i], "grasps." + std::to_string(i)));
+        const std::string path = "grasps." + std::to_string(i);
+        out.grasps.push_back(result_reading::read_grasp(r, hand, grasps->items[i], path));
+        out.origins.push_back(result_reading::read_origin(r, grasps->items[i], path));
       }
     } else {
       out.grasps.push_back(result_reading::read_grasp(r, hand, root, ""));
+      out.origins.push_back(std::nullopt);
     }
     return 0;
   });
   return out;
+}
+
+/// The mesh at `path` as a result's grasps were planned on it: a database model's `rescale`
+/// first, then `scale`, each about the centre of mass (as `graspdb plan` and `grasp` did).
+/// Throws `Error` naming `path`.
+inline TriMesh load_result_mesh(const std::string& path, double scale, double rescale) {
+  if (rescale == 1.0) return load_scaled_mesh(path, scale);
+  try {
+    return scaled_model_mesh(load_mesh(path), rescale, scale);
+  } catch (const Error& e) {
+    if (e.input() == path) throw;
+    throw error_of(path, "at rescale " + std::to_string(rescale), e);
+  }
 }
 
 }  // namespace graspdb::cli

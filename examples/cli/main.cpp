@@ -95,6 +95,15 @@ constexpr Subcommand subcommands[] = {
      "write one mesh per grasp, the object (the result's mesh, or --mesh FILE, at its scale) "
      "with the hand posed at the grasp, metres, object frame.",
      graspdb::cli::run_export_grasps},
+    {"view",
+     "view INPUT --out PAGE.html [--mesh FILE] [--json] | view --db FILE [--model NAME] [--hand H] "
+     "--out PAGE.html [--json]",
+     "Writes one self-contained HTML page (three.js inside, opens from disk, no network) showing "
+     "the object, the hand at each grasp with its pre-grasp as a ghost, the contacts with inward "
+     "normals and friction cones, and a table of the grasps by epsilon; INPUT is a result that "
+     "graspdb eigengrasp, plan or grasp wrote with --json, or --db shows a database (every model, "
+     "scale and hand, or the model and hand named).",
+     graspdb::cli::run_view},
     {"merge", "merge SHARD... --db FILE [--json]",
      "Combines shard databases into one, refusing conflicting rows.", graspdb::cli::run_merge},
     {"build",

@@ -1,4 +1,5 @@
-# A failing graspdb export-grasps leaves no output directory and no staging directory behind.
+# A failing graspdb export-grasps or view leaves no output (directory or page) and no staging
+# file or directory beside it.
 #   -DCOMMAND="exe|arg|..." -DOUT=dir -DEXPECT_STDERR=regex
 string(REPLACE "|" ";" COMMAND "${COMMAND}")
 file(REMOVE_RECURSE "${OUT}")

@@ -5,7 +5,6 @@
 /// converter (rosbridge's, `rospy_message_converter`) fills the message from it. Numbers in
 /// their shortest exact form (a non-finite one as null), orientations `x y z w`.
 
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,29 +15,6 @@
 namespace graspdb {
 
 namespace detail {
-
-inline void json_key(std::string& out, std::string_view key) {
-  append_quoted(out, key);
-  out += ':';
-}
-
-inline void json_numbers(std::string& out, std::span<const double> values) {
-  out += '[';
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += ',';
-    append_ros_number(out, values[i], true);
-  }
-  out += ']';
-}
-
-inline void json_texts(std::string& out, std::span<const std::string> values) {
-  out += '[';
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += ',';
-    append_quoted(out, values[i]);
-  }
-  out += ']';
-}
 
 inline void json_header(std::string& out, const std::string& frame_id) {
   json_key(out, "header");

@@ -1,11 +1,13 @@
 #pragma once
 /// \file
-/// The pieces the MoveIt YAML and JSON writers share: numbers that read back exactly, strings
-/// quoted so that both a YAML and a JSON reader take them, and ROS 1 durations.
+/// The pieces graspdb's exchange writers share (MoveIt YAML and JSON, viewer pages): numbers
+/// that read back exactly, strings quoted so that both a YAML and a JSON reader take them, JSON
+/// keys and arrays, and ROS 1 durations.
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -47,6 +49,32 @@ inline void append_quoted(std::string& out, std::string_view text) {
     }
   }
   out += '"';
+}
+
+/// Appends `"key":`.
+inline void json_key(std::string& out, std::string_view key) {
+  append_quoted(out, key);
+  out += ':';
+}
+
+/// Appends `[v0,v1,...]`, a non-finite value as null.
+inline void json_numbers(std::string& out, std::span<const double> values) {
+  out += '[';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ',';
+    append_ros_number(out, values[i], true);
+  }
+  out += ']';
+}
+
+/// Appends `["t0","t1",...]`.
+inline void json_texts(std::string& out, std::span<const std::string> values) {
+  out += '[';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ',';
+    append_quoted(out, values[i]);
+  }
+  out += ']';
 }
 
 /// A duration of `seconds` as ROS 1's `secs` and `nsecs` (0 <= nsecs < 1e9), to the nearest
