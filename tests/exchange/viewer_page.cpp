@@ -94,8 +94,9 @@ TEST(ViewerScene, PlacesEveryContactOnAShapeOfItsLinkAtTheGrasp) {
     double nearest = INFINITY;
     for (std::size_t s = 0; s < hand.shapes().size(); ++s) {
       if (hand.shape_link(static_cast<int>(s)) != c.link) continue;
-      // The contact lies on the shape's surface: its support along the outward normal reaches it.
-      const Vec3 outward = -(v.grasp_shapes[s].linear().transpose() * c.normal);
+      // The contact lies on the shape's surface, where its outward normal is the contact's
+      // normal (into the object): the shape's support along it reaches the contact.
+      const Vec3 outward = v.grasp_shapes[s].linear().transpose() * c.normal;
       const Vec3 local = v.grasp_shapes[s].inverse() * c.point;
       const double support = std::visit([&](const auto& shape) { return shape.support(outward).dot(outward); },
                                         hand.shapes()[s].shape);

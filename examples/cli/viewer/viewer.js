@@ -290,10 +290,24 @@
   function fit_object() {
     fit(new THREE.Box3().setFromObject(object_mesh), current_direction());
   }
+  // The view across the grasp: from the side of the line from the object to the palm (so the
+  // palm does not hide the object), a little above it and a little away from the hand.
+  function grasp_direction() {
+    if (!hand_group.children.length) return default_direction;
+    const object_centre = new THREE.Box3().setFromObject(object_mesh).getCenter(new THREE.Vector3());
+    const to_palm = hand_group.children[0].position.clone().sub(object_centre);
+    if (to_palm.lengthSq() === 0) return default_direction;
+    to_palm.normalize();
+    const side = new THREE.Vector3(0, 0, 1).cross(to_palm);
+    if (side.lengthSq() < 1e-6) side.set(1, 0, 0).cross(to_palm);
+    side.normalize();
+    const up = to_palm.clone().cross(side);
+    return side.addScaledVector(up, 0.45).addScaledVector(to_palm, -0.3).normalize();
+  }
   function reset_view() {
     const box = new THREE.Box3().setFromObject(object_mesh);
     if (state.hand && hand_group.children.length) box.expandByObject(hand_group);
-    fit(box, default_direction);
+    fit(box, grasp_direction());
   }
 
   function show_set(set_index) {
