@@ -5,46 +5,17 @@
 // friction cones, and the grasps sorted by epsilon (view_page.hpp says what INPUT may be).
 // The page is written beside PAGE.html and renamed into place, so a failure leaves no part.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <string>
-#include <system_error>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
 #include "view_page.hpp"
 #include "graspdb/core/error.hpp"
-#include "graspdb/core/file_bytes.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-/// Writes `bytes` to `out` through a file beside it, renamed into place when whole. Throws
-/// `Error` naming `out`.
-void write_page(const std::string& out, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path path(out);
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw Error(out, "--out", "is a directory, not a page file");
-  const fs::path staging = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(getpid()));
-  try {
-    write_file_bytes(staging, bytes);
-    fs::rename(staging, path);
-  } catch (const Error& e) {
-    fs::remove(staging, ec);
-    throw Error(out, "--out", e.reason());
-  } catch (const fs::filesystem_error& e) {
-    fs::remove(staging, ec);
-    throw Error(out, "--out", e.code().message());
-  }
-}
-
-}  // namespace
 
 int run_view(const Words& words) {
   const auto start = std::chrono::steady_clock::now();
@@ -54,7 +25,7 @@ int run_view(const Words& words) {
   const ViewerAssets assets = viewer_assets_or_error();
   const ViewerScene scene = view_scene_from_arguments(args);
   const std::string page = viewer_page_html(scene, assets);
-  write_page(*out, page);
+  write_view_page(*out, page);
   std::size_t grasps = 0;
   for (const ViewerGraspSet& set : scene.sets) grasps += set.grasps.size();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

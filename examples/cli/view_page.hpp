@@ -4,9 +4,12 @@
 // result's `mesh`, or --mesh FILE), or --db FILE with --model NAME and --hand H to show one
 // model or hand of a database instead of all (exchange/viewer_scene.hpp, viewer_page.hpp).
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
@@ -14,6 +17,7 @@
 #include "scaled_mesh.hpp"
 #include "viewer_assets.hpp"
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
 #include "graspdb/dataset/graspable_size.hpp"
@@ -22,11 +26,9 @@
 #include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/mass_properties.hpp"
 #include "graspdb/hand/registry.hpp"
+#include "graspdb/planner/database_planner.hpp"
 
 namespace graspdb::cli {
-
-/// The flags `graspdb view` and `render` read their input with (besides --out).
-inline constexpr const char* view_input_flags[] = {"--db", "--model", "--hand", "--mesh"};
 
 /// The page's texts: the viewer's own and three.js's, as the CLI was built with them. Throws
 /// `Error` when the CLI was built without three.js.
@@ -81,6 +83,27 @@ inline ViewerScene result_scene(const std::string& input, const std::optional<st
     }
     return 0;
   });
+  sort_by_epsilon(set.grasps);
+  scene.sets.push_back(std::move(set));
+  return scene;
+}
+
+/// The scene of one database plan: `hand`'s grasps `r` on `mesh` (named `model_name`), each
+/// naming the neighbour and scale it came from.
+template <HandModel H>
+ViewerScene database_plan_scene(const Hand<H>& hand, const std::string& title, const std::string& model_name,
+                                const TriMesh& mesh, const DatabasePlanResult& r) {
+  ViewerScene scene;
+  scene.title = title;
+  scene.models.push_back({model_name, mesh, Vec3::Zero()});
+  scene.hands.push_back(viewer_hand(hand));
+  ViewerGraspSet set;
+  for (std::size_t i = 0; i < r.grasps.size(); ++i) {
+    ViewerGrasp g = viewer_grasp(hand, r.grasps[i].grasp, result_grasp_name(i), title + " grasp " + std::to_string(i));
+    g.neighbour = r.grasps[i].neighbour_name;
+    g.neighbour_scale = r.grasps[i].scale;
+    set.grasps.push_back(std::move(g));
+  }
   sort_by_epsilon(set.grasps);
   scene.sets.push_back(std::move(set));
   return scene;
@@ -172,6 +195,26 @@ inline ViewerScene view_scene_from_arguments(const Arguments& args) {
 inline std::string view_page_from_arguments(const Arguments& args) {
   const ViewerAssets assets = viewer_assets_or_error();
   return viewer_page_html(view_scene_from_arguments(args), assets);
+}
+
+/// Writes `bytes` to `out` through a file beside it, renamed into place when whole. Throws
+/// `Error` naming `out`.
+inline void write_view_page(const std::string& out, const std::string& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path path(out);
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(out, "--out", "is a directory, not a page file");
+  const fs::path staging = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(getpid()));
+  try {
+    write_file_bytes(staging, bytes);
+    fs::rename(staging, path);
+  } catch (const Error& e) {
+    fs::remove(staging, ec);
+    throw Error(out, "--out", e.reason());
+  } catch (const fs::filesystem_error& e) {
+    fs::remove(staging, ec);
+    throw Error(out, "--out", e.code().message());
+  }
 }
 
 }  // namespace graspdb::cli

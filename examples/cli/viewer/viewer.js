@@ -149,7 +149,8 @@
   controls.addEventListener('change', () => draw());
 
   const object_material = new THREE.MeshLambertMaterial({ color: colours.object, side: THREE.DoubleSide });
-  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand });
+  // A little transparent, so that the object and the contacts show through the fingers.
+  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand, transparent: true, opacity: 0.78 });
   const ghost_material = new THREE.MeshLambertMaterial({
     color: colours.ghost, transparent: true, opacity: 0.28, depthWrite: false });
   const contact_material = new THREE.MeshBasicMaterial({ color: colours.contact });
