@@ -30,15 +30,12 @@
 #include "commands.hpp"
 #include "grasp_result.hpp"
 #include "json.hpp"
-#include "scaled_mesh.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
-#include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/exchange/moveit_grasp.hpp"
 #include "graspdb/exchange/moveit_json.hpp"
 #include "graspdb/exchange/moveit_yaml.hpp"
 #include "graspdb/exchange/posed_hand_mesh.hpp"
-#include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/io/obj.hpp"
 #include "graspdb/geometry/io/ply.hpp"
 #include "graspdb/hand/registry.hpp"
@@ -49,18 +46,6 @@ namespace {
 
 /// One output file: its name in DIR and its bytes.
 using ExportFile = std::pair<std::string, std::string>;
-
-/// The object's mesh as the result's grasps were planned on: a database model's `rescale`
-/// first, then `scale`, each about the centre of mass (as `graspdb plan` and `grasp` did).
-TriMesh exported_object_mesh(const std::string& path, double scale, double rescale) {
-  if (rescale == 1.0) return load_scaled_mesh(path, scale);
-  try {
-    return scaled_model_mesh(load_mesh(path), rescale, scale);
-  } catch (const Error& e) {
-    if (e.input() == path) throw;
-    throw error_of(path, "at rescale " + std::to_string(rescale), e);
-  }
-}
 
 /// Writes `files` into the directory `out` (created, or already a directory whose files of the
 /// same names are replaced) through a new directory beside it, so that either every file is
@@ -152,7 +137,7 @@ int run_export_grasps(const Words& words) {
     } else {
       throw Error(input, "mesh", "the result names no mesh: give --mesh FILE");
     }
-    const TriMesh object = exported_object_mesh(mesh_path, result.scale, result.rescale);
+    const TriMesh object = load_result_mesh(mesh_path, result.scale, result.rescale);
     const HandShapeMeshes meshes(hand);
     for (std::size_t i = 0; i < result.grasps.size(); ++i) {
       const TriMesh scene = grasp_scene_mesh(object, meshes, hand, result.grasps[i],
