@@ -212,21 +212,26 @@ std::filesystem::path build_demo_database(const DemoSettings& settings, JsonWrit
   const double build_seconds = seconds_since(build_start);
   const SqliteStore store = SqliteStore::open(db, OpenMode::read_only);
   const SqliteStore::Counts counts = store.counts();
+  // Viewer pages need three.js (Debian's libjs-three) in the build; without it the demo says so.
+  const std::optional<ViewerAssets> assets = built_viewer_assets();
   const std::filesystem::path pages = settings.out / "pages";
-  std::error_code ec;
-  std::filesystem::create_directories(pages, ec);
-  if (!std::filesystem::is_directory(pages)) throw Error(pages.string(), "", "cannot create the directory");
   const std::filesystem::path page = pages / "database.html";
-  write_view_page(page.string(), viewer_page_html(database_scene(db.string(), std::nullopt, std::nullopt),
-                                                  viewer_assets_or_error()));
+  if (assets) {
+    std::error_code ec;
+    std::filesystem::create_directories(pages, ec);
+    if (!std::filesystem::is_directory(pages)) throw Error(pages.string(), "", "cannot create the directory");
+    write_view_page(page.string(), viewer_page_html(database_scene(db.string(), std::nullopt, std::nullopt), *assets));
+  }
   json.key("database").begin_object().field("file", db.string());
   counts_json(json, counts);
   json.field("jobs_run", summary.jobs_run).field("build_seconds", build_seconds);
-  json.field("page", page.string()).end_object();
+  if (assets) json.field("page", page.string());
+  json.end_object();
   if (!settings.as_json) {
     std::printf("  %zu jobs run in %.1f s; Table I:\n", summary.jobs_run, build_seconds);
     print_counts(counts, db.string());
-    std::printf("  page: %s\n", page.string().c_str());
+    std::printf(assets ? "  page: %s\n" : "  no viewer pages: %s was built without three.js (Debian's libjs-three)\n",
+                assets ? page.string().c_str() : "graspdb");
   }
   return db;
 }
@@ -257,11 +262,12 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
       plan_statistics_json(json, r, source.models());
       json.field("best_epsilon", r.grasps.empty() ? 0.0 : r.grasps.front().grasp.epsilon);
       const std::filesystem::path page = settings.out / "pages" / ("plan_" + hand_name + ".html");
-      if (!r.grasps.empty()) {
+      const std::optional<ViewerAssets> assets = built_viewer_assets();
+      if (assets && !r.grasps.empty()) {
         const std::string title = "held-out " + held_model.family + ", " + hand_name;
         write_view_page(page.string(), viewer_page_html(database_plan_scene(hand, title, held_object.name(),
                                                                             held_object.mesh(), r),
-                                                        viewer_assets_or_error()));
+                                                        *assets));
         json.field("page", page.string());
       }
       json.end_object();
@@ -269,7 +275,7 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
         std::printf("  %s: %zu grasps (%d kept of %d transfers) in %.3f s\n", hand_name.c_str(),
                     r.grasps.size(), r.kept, r.transfers, r.seconds);
         print_plan_table(r, source.models(), 3);
-        if (!r.grasps.empty()) std::printf("  page: %s\n", page.string().c_str());
+        if (assets && !r.grasps.empty()) std::printf("  page: %s\n", page.string().c_str());
       }
       return 0;
     });

@@ -30,17 +30,23 @@
 
 namespace graspdb::cli {
 
-/// The page's texts: the viewer's own and three.js's, as the CLI was built with them. Throws
-/// `Error` when the CLI was built without three.js.
-inline ViewerAssets viewer_assets_or_error() {
+/// The page's texts, the viewer's own and three.js's, as the CLI was built with them; nullopt
+/// when it was built without three.js.
+inline std::optional<ViewerAssets> built_viewer_assets() {
   namespace a = viewer_assets;
   if constexpr (!a::have_three) {
-    throw Error("three.js", "graspdb view",
-                "this graspdb was built without it: install Debian's libjs-three and re-run cmake");
+    return std::nullopt;
   } else {
-    return {{a::three_js, a::three_orbit_controls, a::three_convex_hull, a::three_convex_geometry},
-            a::three_notice, a::viewer_script, a::viewer_style};
+    return ViewerAssets{{a::three_js, a::three_orbit_controls, a::three_convex_hull, a::three_convex_geometry},
+                        a::three_notice, a::viewer_script, a::viewer_style};
   }
+}
+
+/// `built_viewer_assets()`, or an `Error` saying how to get three.js.
+inline ViewerAssets viewer_assets_or_error() {
+  if (auto assets = built_viewer_assets()) return *assets;
+  throw Error("three.js", "graspdb view",
+              "this graspdb was built without it: install Debian's libjs-three and re-run cmake");
 }
 
 /// "a, b, c" (the first `limit`, then "..."): what exists, for an error naming what does not.
