@@ -140,10 +140,14 @@
   const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 100);
   camera.up.set(0, 0, 1);
   world.add(camera);
-  world.add(new THREE.HemisphereLight(0xffffff, 0x505050, 0.75));
-  const key_light = new THREE.DirectionalLight(0xffffff, 0.55);
-  key_light.position.set(0.4, 0.6, 1);
-  camera.add(key_light);
+  world.add(new THREE.HemisphereLight(0xffffff, 0x606060, 0.7));
+  world.add(new THREE.AmbientLight(0xffffff, 0.2));
+  // A key light that moves with the camera, from above its right shoulder (light and target
+  // both in the camera's frame, so every view is lit alike).
+  const key_light = new THREE.DirectionalLight(0xffffff, 0.6);
+  key_light.position.set(0.5, 0.8, 0);
+  key_light.target.position.set(0, 0, -1);
+  camera.add(key_light, key_light.target);
   const controls = new THREE.OrbitControls(camera, renderer.domElement);
   controls.screenSpacePanning = true;
   controls.addEventListener('change', () => draw());
