@@ -17,22 +17,17 @@
 // Every file is written into a new directory beside DIR first and moved into place only when
 // all are written, so a failure leaves nothing half-written behind.
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <string>
-#include <system_error>
-#include <utility>
 #include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "grasp_result.hpp"
 #include "json.hpp"
+#include "output_directory.hpp"
 #include "scaled_mesh.hpp"
 #include "graspdb/core/error.hpp"
-#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/exchange/moveit_grasp.hpp"
 #include "graspdb/exchange/moveit_json.hpp"
@@ -47,9 +42,6 @@ namespace graspdb::cli {
 
 namespace {
 
-/// One output file: its name in DIR and its bytes.
-using ExportFile = std::pair<std::string, std::string>;
-
 /// The object's mesh as the result's grasps were planned on: a database model's `rescale`
 /// first, then `scale`, each about the centre of mass (as `graspdb plan` and `grasp` did).
 TriMesh exported_object_mesh(const std::string& path, double scale, double rescale) {
@@ -59,46 +51,6 @@ TriMesh exported_object_mesh(const std::string& path, double scale, double resca
   } catch (const Error& e) {
     if (e.input() == path) throw;
     throw error_of(path, "at rescale " + std::to_string(rescale), e);
-  }
-}
-
-/// Writes `files` into the directory `out` (created, or already a directory whose files of the
-/// same names are replaced) through a new directory beside it, so that either every file is
-/// in place or, on failure, nothing was changed. Throws `Error` naming `out`.
-void write_export_directory(const std::string& out_text, const std::vector<ExportFile>& files) {
-  namespace fs = std::filesystem;
-  fs::path out = fs::path(out_text).lexically_normal();
-  if (!out.has_filename()) out = out.parent_path();
-  std::error_code ec;
-  const fs::file_status status = fs::status(out, ec);
-  if (fs::exists(status) && !fs::is_directory(status)) throw Error(out_text, "--out", "exists and is not a directory");
-  fs::path parent = out.parent_path();
-  if (parent.empty()) parent = ".";
-  if (!fs::is_directory(parent, ec)) {
-    throw Error(out_text, "--out", "cannot be created: " + parent.string() + " is not a directory");
-  }
-  fs::path staging;
-  for (int attempt = 0;; ++attempt) {
-    staging = parent / ("." + out.filename().string() + ".partial-" + std::to_string(getpid()) + "-" +
-                        std::to_string(attempt));
-    if (fs::create_directory(staging, ec)) break;
-    if (ec) throw Error(out_text, "--out", "cannot create a directory beside it: " + ec.message());
-    if (attempt == 100) throw Error(out_text, "--out", "cannot find a free name for a directory beside it");
-  }
-  try {
-    for (const auto& [name, bytes] : files) write_file_bytes(staging / name, bytes);
-    if (!fs::exists(out)) {
-      fs::rename(staging, out);
-      return;
-    }
-    for (const auto& [name, bytes] : files) fs::rename(staging / name, out / name);
-    fs::remove(staging);
-  } catch (const Error& e) {
-    fs::remove_all(staging, ec);
-    throw Error(out_text, "--out", e.reason());
-  } catch (const fs::filesystem_error& e) {
-    fs::remove_all(staging, ec);
-    throw Error(out_text, "--out", e.code().message());
   }
 }
 
@@ -132,7 +84,7 @@ int run_export_grasps(const Words& words) {
   if (!(moveit.approach_standoff >= 0.0)) throw UsageError("--approach must be non-negative");
 
   const GraspResult result = read_grasp_result(input);
-  std::vector<ExportFile> files;
+  std::vector<OutputFile> files;
   std::string mesh_path;
   with_hand(result.hand, [&](const auto& hand) {
     if (*format == "moveit") {
@@ -165,7 +117,7 @@ int run_export_grasps(const Words& words) {
     }
     return 0;
   });
-  write_export_directory(*out, files);
+  write_output_directory(*out, files);
 
   if (args.json()) {
     JsonWriter json;
