@@ -27,5 +27,6 @@ int run_plan(const Words& words);
 int run_experiment(const Words& words);
 int run_export_grasps(const Words& words);
 int run_view(const Words& words);
+int run_render(const Words& words);
 
 }  // namespace graspdb::cli

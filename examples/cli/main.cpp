@@ -104,6 +104,14 @@ constexpr Subcommand subcommands[] = {
      "graspdb eigengrasp, plan or grasp wrote with --json, or --db shows a database (every model, "
      "scale and hand, or the model and hand named).",
      graspdb::cli::run_view},
+    {"render",
+     "render INPUT --out DIR [--grasps N] [--size WxH] [--mesh FILE] [--json] | render --db FILE "
+     "[--model NAME] [--hand H] --out DIR [--grasps N] [--size WxH] [--json]",
+     "Writes DIR/grasp_000.png, ... : pictures of the first N grasps (default 4) of the page graspdb "
+     "view writes for the same input, drawn by headless Chromium at W x H pixels (default 800x600) "
+     "with the panels hidden. Chromium is the GRASPDB_CHROMIUM environment variable, else "
+     "chromium, chromium-browser or google-chrome on PATH.",
+     graspdb::cli::run_render},
     {"merge", "merge SHARD... --db FILE [--json]",
      "Combines shard databases into one, refusing conflicting rows.", graspdb::cli::run_merge},
     {"build",

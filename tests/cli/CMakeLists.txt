@@ -33,7 +33,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/plan.cmake)
 # Every subcommand takes -h / --help: its usage line and what it does on stdout, exit 0, the
 # same usage line a usage error prints (exit 2); `graspdb --help` and `graspdb help` list them.
 foreach(subcommand demo massprops quality hand grasp eigengrasp generate descriptor stats export
-                   import merge build plan experiment export-grasps view)
+                   import merge build plan experiment export-grasps view render)
   graspdb_cli_test(help_${subcommand} 0 ARGS ${subcommand} --help
     STDOUT "^usage: graspdb ${subcommand} [^\n]+\n\n[A-Z][^\n]+")
 endforeach()
