@@ -15,6 +15,11 @@ set(GRASPDB_TEST_UNITY_BATCH 0 CACHE STRING
 include(support/suite_tests.cmake)
 file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/include/graspdb
      ${PROJECT_SOURCE_DIR}/include/graspdb/*)
+# One module tests the CLI's code rather than a library module: browser, its headless Chromium
+# client (examples/cli/chromium.hpp) and the viewer page `graspdb view` writes, shown in it.
+if(TARGET graspdb_cli)
+  list(APPEND GRASPDB_TEST_MODULES browser)
+endif()
 foreach(module IN LISTS GRASPDB_TEST_MODULES)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     continue()
@@ -50,6 +55,13 @@ endif()
 # The exchange tests read the written JSON back with the CLI's reader (examples/cli/).
 if(TARGET test_exchange)
   target_include_directories(test_exchange PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endif()
+
+# The browser tests include the CLI's headers and run the built CLI for their pages.
+if(TARGET test_browser)
+  target_include_directories(test_browser PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(test_browser PRIVATE GRASPDB_CLI="$<TARGET_FILE:graspdb_cli>")
+  add_dependencies(test_browser graspdb_cli)
 endif()
 
 # The builder's crash-safety test kills a real `graspdb build` process.

@@ -99,11 +99,14 @@ class ChromiumPage {
   ChromiumPage(const ChromiumPage&) = delete;
   ChromiumPage& operator=(const ChromiumPage&) = delete;
 
-  /// Navigates to the file `html` and waits for its load event. Throws `Error` naming the
-  /// file when Chromium cannot load it.
+  /// Navigates to the file `html` and waits for its load event; the console errors and URLs
+  /// recorded are from then on this page's. Throws `Error` naming the file when Chromium
+  /// cannot load it.
   void open(const std::filesystem::path& html) {
     page_ = std::filesystem::absolute(html).lexically_normal().string();
     loaded_ = false;
+    console_errors_.clear();
+    requested_urls_.clear();
     const JsonValue navigated = call("Page.navigate", "loading the page", true,
                                      [&](JsonWriter& p) { p.field("url", "file://" + page_); });
     if (const JsonValue* failure = navigated.find("errorText")) {
@@ -126,6 +129,9 @@ class ChromiumPage {
     const JsonValue* value = result ? result->find("value") : nullptr;
     return value ? *value : JsonValue{};
   }
+
+  /// Bounds every wait from now on by `timeout`.
+  void set_timeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
 
   /// The PNG bytes of the viewport as it is drawn now.
   std::string screenshot_png() {
