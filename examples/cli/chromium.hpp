@@ -57,6 +57,25 @@ inline bool is_network_url(std::string_view url) {
   return true;
 }
 
+/// The `file://` URL of the absolute path `path`, its bytes other than letters, digits, `/`
+/// and `-._~` percent-encoded (a space, `#` or `%` in a directory name stays part of the path).
+inline std::string file_url(const std::filesystem::path& path) {
+  constexpr char hex[] = "0123456789ABCDEF";
+  std::string url = "file://";
+  for (const char c : path.string()) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte >= 'a' && byte <= 'z') || (byte >= 'A' && byte <= 'Z') || (byte >= '0' && byte <= '9') ||
+        std::string_view("/-._~").find(c) != std::string_view::npos) {
+      url += c;
+    } else {
+      url += '%';
+      url += hex[byte >> 4];
+      url += hex[byte & 15];
+    }
+  }
+  return url;
+}
+
 /// One headless Chromium with one page (tab) of a fixed viewport size. Every wait for the
 /// browser is bounded by the timeout given; the destructor closes the browser and reaps it
 /// (killing it if it does not close), and removes its temporary profile.
@@ -108,7 +127,7 @@ class ChromiumPage {
     console_errors_.clear();
     requested_urls_.clear();
     const JsonValue navigated = call("Page.navigate", "loading the page", true,
-                                     [&](JsonWriter& p) { p.field("url", "file://" + page_); });
+                                     [&](JsonWriter& p) { p.field("url", file_url(page_)); });
     if (const JsonValue* failure = navigated.find("errorText")) {
       throw Error(page_, "", "Chromium cannot load it: " + failure->text);
     }

@@ -233,6 +233,21 @@ TEST(IsNetworkUrl, OnlyUrlsBeyondThePagesFiles) {
   EXPECT_FALSE(cli::is_network_url("about:blank"));
 }
 
+TEST(FileUrl, PercentEncodesWhatIsNotPlainInAPath) {
+  EXPECT_EQ(cli::file_url("/tmp/page-1_a.b~.html"), "file:///tmp/page-1_a.b~.html");
+  EXPECT_EQ(cli::file_url("/tmp/a b/c#d%e?.html"), "file:///tmp/a%20b/c%23d%25e%3F.html");
+  EXPECT_EQ(cli::file_url("/tmp/\xc3\xa9.html"), "file:///tmp/%C3%A9.html");
+}
+
+TEST_F(ChromiumPageTest, OpensAPageWhosePathNeedsEncoding) {
+  const TempDir dir("chromium page");
+  const std::filesystem::path odd = dir / "a b#c%d";
+  std::filesystem::create_directories(odd);
+  std::filesystem::copy_file(browser_pages / "clean.html", odd / "clean.html");
+  page().open(odd / "clean.html");
+  EXPECT_EQ(page().evaluate("document.title").text, "clean");
+}
+
 TEST(Base64, DecodesWhatItEncodes) {
   for (const std::string& bytes : {std::string(), std::string("f"), std::string("fo"), std::string("foo"),
                                   std::string("foob"), std::string("\0\xff\x80 binary", 10)}) {
