@@ -42,7 +42,23 @@ struct JsonValue {
     }
     return nullptr;
   }
+
+  // Declared here and defaulted below, where JsonValue is complete: clang 14 with libstdc++ 12
+  // otherwise instantiates std::pair<std::string, JsonValue> while JsonValue is incomplete.
+  JsonValue();
+  JsonValue(const JsonValue&);
+  JsonValue(JsonValue&&) noexcept;
+  JsonValue& operator=(const JsonValue&);
+  JsonValue& operator=(JsonValue&&) noexcept;
+  ~JsonValue();
 };
+
+inline JsonValue::JsonValue() = default;
+inline JsonValue::JsonValue(const JsonValue&) = default;
+inline JsonValue::JsonValue(JsonValue&&) noexcept = default;
+inline JsonValue& JsonValue::operator=(const JsonValue&) = default;
+inline JsonValue& JsonValue::operator=(JsonValue&&) noexcept = default;
+inline JsonValue::~JsonValue() = default;
 
 /// The caps of `parse_json`: deeper nesting or a longer input is refused.
 struct JsonLimits {
