@@ -46,8 +46,9 @@ inline std::vector<std::string> headless_flags() {
           "--remote-debugging-pipe"};
 }
 
-/// One running Chromium. The destructor ends it (and its process group) if `stop` has not,
-/// reaps it and removes its temporary directory, so none outlives the object.
+/// One running Chromium and its keeper. The destructor ends them if `stop` has not (SIGTERM to
+/// the keeper, which kills the browser's group; SIGKILL if it does not exit within 5 s), reaps
+/// the keeper and removes the temporary directory, so no process outlives the object.
 class BrowserProcess {
  public:
   /// Starts `executable` with `flags` and a new profile directory. Throws `Error` naming the
