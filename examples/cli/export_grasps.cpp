@@ -17,21 +17,16 @@
 // Every file is written into a new directory beside DIR first and moved into place only when
 // all are written, so a failure leaves nothing half-written behind.
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <string>
-#include <system_error>
-#include <utility>
 #include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "grasp_result.hpp"
 #include "json.hpp"
+#include "output_directory.hpp"
 #include "graspdb/core/error.hpp"
-#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/exchange/moveit_grasp.hpp"
 #include "graspdb/exchange/moveit_json.hpp"
 #include "graspdb/exchange/moveit_yaml.hpp"
@@ -41,60 +36,6 @@
 #include "graspdb/hand/registry.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-/// One output file: its name in DIR and its bytes.
-using ExportFile = std::pair<std::string, std::string>;
-
-/// Writes `files` into the directory `out` (created, or already a directory whose files of the
-/// same names are replaced) through a new directory beside it, so that either every file is
-/// in place or, on failure, nothing was changed. Throws `Error` naming `out`.
-void write_export_directory(const std::string& out_text, const std::vector<ExportFile>& files) {
-  namespace fs = std::filesystem;
-  fs::path out = fs::path(out_text).lexically_normal();
-  if (!out.has_filename()) out = out.parent_path();
-  std::error_code ec;
-  const fs::file_status status = fs::status(out, ec);
-  if (fs::exists(status) && !fs::is_directory(status)) throw Error(out_text, "--out", "exists and is not a directory");
-  fs::path parent = out.parent_path();
-  if (parent.empty()) parent = ".";
-  if (!fs::is_directory(parent, ec)) {
-    throw Error(out_text, "--out", "cannot be created: " + parent.string() + " is not a directory");
-  }
-  fs::path staging;
-  for (int attempt = 0;; ++attempt) {
-    staging = parent / ("." + out.filename().string() + ".partial-" + std::to_string(getpid()) + "-" +
-                        std::to_string(attempt));
-    if (fs::create_directory(staging, ec)) break;
-    if (ec) throw Error(out_text, "--out", "cannot create a directory beside it: " + ec.message());
-    if (attempt == 100) throw Error(out_text, "--out", "cannot find a free name for a directory beside it");
-  }
-  try {
-    for (const auto& [name, bytes] : files) write_file_bytes(staging / name, bytes);
-    if (!fs::exists(out)) {
-      fs::rename(staging, out);
-      return;
-    }
-    for (const auto& [name, bytes] : files) fs::rename(staging / name, out / name);
-    fs::remove(staging);
-  } catch (const Error& e) {
-    fs::remove_all(staging, ec);
-    throw Error(out_text, "--out", e.reason());
-  } catch (const fs::filesystem_error& e) {
-    fs::remove_all(staging, ec);
-    throw Error(out_text, "--out", e.code().message());
-  }
-}
-
-/// "grasp_007" for grasp 7: file names and MoveIt ids sort in rank order.
-std::string export_grasp_name(std::size_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "grasp_%03zu", index);
-  return name;
-}
-
-}  // namespace
 
 int run_export_grasps(const Words& words) {
   const Arguments args(words, {"--format", "--out", "--mesh", "--frame", "--hand-frame", "--touch", "--approach"}, {});
@@ -117,13 +58,13 @@ int run_export_grasps(const Words& words) {
   if (!(moveit.approach_standoff >= 0.0)) throw UsageError("--approach must be non-negative");
 
   const GraspResult result = read_grasp_result(input);
-  std::vector<ExportFile> files;
+  std::vector<OutputFile> files;
   std::string mesh_path;
   with_hand(result.hand, [&](const auto& hand) {
     if (*format == "moveit") {
       std::vector<MoveItGrasp> messages;
       for (std::size_t i = 0; i < result.grasps.size(); ++i) {
-        messages.push_back(moveit_grasp(hand, result.grasps[i], export_grasp_name(i), moveit,
+        messages.push_back(moveit_grasp(hand, result.grasps[i], result_grasp_name(i), moveit,
                                         input + " grasps." + std::to_string(i)));
       }
       files.emplace_back("grasps.yaml", format_moveit_yaml(messages));
@@ -143,14 +84,14 @@ int run_export_grasps(const Words& words) {
       const TriMesh scene = grasp_scene_mesh(object, meshes, hand, result.grasps[i],
                                              input + " grasps." + std::to_string(i));
       if (*format == "obj") {
-        files.emplace_back(export_grasp_name(i) + ".obj", format_obj(scene));
+        files.emplace_back(result_grasp_name(i) + ".obj", format_obj(scene));
       } else {
-        files.emplace_back(export_grasp_name(i) + ".ply", format_ply(scene));
+        files.emplace_back(result_grasp_name(i) + ".ply", format_ply(scene));
       }
     }
     return 0;
   });
-  write_export_directory(*out, files);
+  write_output_directory(*out, files);
 
   if (args.json()) {
     JsonWriter json;

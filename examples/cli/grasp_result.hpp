@@ -8,6 +8,7 @@
 // `pregrasp` or `hand`), a value of the wrong type or count, an unknown hand or link.
 
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -219,6 +220,14 @@ inline GraspResult read_grasp_result(const std::string& path) {
     return 0;
   });
   return out;
+}
+
+/// "grasp_007" for grasp 7: the name `export-grasps` gives its files and MoveIt ids and
+/// `view` its rows (file names and ids sort in rank order).
+inline std::string result_grasp_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "grasp_%03zu", index);
+  return name;
 }
 
 /// The mesh at `path` as a result's grasps were planned on it: a database model's `rescale`

@@ -57,13 +57,6 @@ inline std::string listed(const std::vector<std::string>& names, std::size_t lim
   return out.empty() ? "none" : out;
 }
 
-/// "grasp_007" for grasp 7: the name `export-grasps` gives its files and MoveIt ids.
-inline std::string result_grasp_name(std::size_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "grasp_%03zu", index);
-  return name;
-}
-
 /// The scene of one result file (see the file comment).
 inline ViewerScene result_scene(const std::string& input, const std::optional<std::string>& mesh_flag) {
   const GraspResult result = read_grasp_result(input);
