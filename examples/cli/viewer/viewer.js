@@ -154,7 +154,7 @@
 
   const object_material = new THREE.MeshLambertMaterial({ color: colours.object, side: THREE.DoubleSide });
   // A little transparent, so that the object and the contacts show through the fingers.
-  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand, transparent: true, opacity: 0.78 });
+  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand, transparent: true, opacity: 0.85 });
   const ghost_material = new THREE.MeshLambertMaterial({
     color: colours.ghost, transparent: true, opacity: 0.28, depthWrite: false });
   const contact_material = new THREE.MeshBasicMaterial({ color: colours.contact });
