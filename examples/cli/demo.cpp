@@ -28,6 +28,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "experiment_report.hpp"
+#include "render_pictures.hpp"
 #include "view_page.hpp"
 #include "json.hpp"
 #include "mesh_report.hpp"
@@ -253,6 +254,9 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
                 held_model.family.c_str(), planning.k);
   }
   std::fflush(stdout);
+  // Pictures of the plans where Chromium is installed (render_pictures.hpp).
+  const std::optional<std::string> chromium = find_chromium();
+  if (!chromium && !settings.as_json) std::printf("  (no pictures: Chromium not found)\n");
   json.key("plans").begin_array();
   for (const std::string& hand_name : settings.build.hands) {
     with_hand(hand_name, [&](const auto& hand) {
@@ -263,12 +267,22 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
       json.field("best_epsilon", r.grasps.empty() ? 0.0 : r.grasps.front().grasp.epsilon);
       const std::filesystem::path page = settings.out / "pages" / ("plan_" + hand_name + ".html");
       const std::optional<ViewerAssets> assets = built_viewer_assets();
+      std::optional<std::filesystem::path> pictures;
       if (assets && !r.grasps.empty()) {
         const std::string title = "held-out " + held_model.family + ", " + hand_name;
-        write_view_page(page.string(), viewer_page_html(database_plan_scene(hand, title, held_object.name(),
-                                                                            held_object.mesh(), r),
-                                                        *assets));
+        const std::string html = viewer_page_html(database_plan_scene(hand, title, held_object.name(),
+                                                                      held_object.mesh(), r),
+                                                  *assets);
+        write_view_page(page.string(), html);
         json.field("page", page.string());
+        if (chromium) {
+          const std::filesystem::path dir = settings.out / "pictures" / ("plan_" + hand_name);
+          std::error_code ec;
+          std::filesystem::create_directories(dir.parent_path(), ec);
+          write_output_directory(dir.string(), render_page_pictures(*chromium, html, 3, {640, 480}, title));
+          json.field("pictures", dir.string());
+          pictures = dir;
+        }
       }
       json.end_object();
       if (!settings.as_json) {
@@ -276,6 +290,7 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
                     r.grasps.size(), r.kept, r.transfers, r.seconds);
         print_plan_table(r, source.models(), 3);
         if (assets && !r.grasps.empty()) std::printf("  page: %s\n", page.string().c_str());
+        if (pictures) std::printf("  pictures: %s\n", pictures->string().c_str());
       }
       return 0;
     });

@@ -101,7 +101,7 @@ graspdb_cli_test(massprops_no_mesh 2 ARGS massprops STDERR "missing MESH")
 graspdb_cli_test(unknown_subcommand 2 ARGS teleport STDERR "unknown subcommand")
 graspdb_cli_test(demo_json 0 ARGS demo --json --out ${CMAKE_CURRENT_BINARY_DIR}/demo --hands barrett-rubber
   --scales 1 --grasps 1 --eigengrasp-seconds 0
-  STDOUT "\"mesh\":\"bunny.off\".*\"grasps_per_hand\":{\"barrett-rubber\":8}.*\"page\":\"[^\"]*pages/database.html\".*\"plans\":\\[{\"hand\":\"barrett-rubber\".*\"page\":\"[^\"]*pages/plan_barrett-rubber.html\".*\"experiment\":{")
+  STDOUT "\"mesh\":\"bunny.off\".*\"grasps_per_hand\":{\"barrett-rubber\":8}.*\"page\":\"[^\"]*pages/database.html\".*\"plans\":\\[{\"hand\":\"barrett-rubber\".*\"page\":\"[^\"]*pages/plan_barrett-rubber.html\"(,\"pictures\":\"[^\"]*pictures/plan_barrett-rubber\")?}.*\"experiment\":{")
 graspdb_cli_test(demo_unknown_hand 1 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo-bad --hands gripper
   STDERR "gripper")
 graspdb_cli_test(demo_bad_data_dir 1 ARGS demo --data ${data}/absent STDERR "is not a directory")
