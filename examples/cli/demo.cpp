@@ -31,6 +31,7 @@
 #include "render_pictures.hpp"
 #include "view_page.hpp"
 #include "json.hpp"
+#include "output_directory.hpp"
 #include "mesh_report.hpp"
 #include "plan_report.hpp"
 #include "stats_report.hpp"
@@ -221,7 +222,7 @@ std::filesystem::path build_demo_database(const DemoSettings& settings, JsonWrit
     std::error_code ec;
     std::filesystem::create_directories(pages, ec);
     if (!std::filesystem::is_directory(pages)) throw Error(pages.string(), "", "cannot create the directory");
-    write_view_page(page.string(), viewer_page_html(database_scene(db.string(), std::nullopt, std::nullopt), *assets));
+    write_output_file(page.string(), viewer_page_html(database_scene(db.string(), std::nullopt, std::nullopt), *assets));
   }
   json.key("database").begin_object().field("file", db.string());
   counts_json(json, counts);
@@ -273,7 +274,7 @@ void plan_held_out_model(const DemoSettings& settings, const StoreGraspSource& s
         const std::string html = viewer_page_html(database_plan_scene(hand, title, held_object.name(),
                                                                       held_object.mesh(), r),
                                                   *assets);
-        write_view_page(page.string(), html);
+        write_output_file(page.string(), html);
         json.field("page", page.string());
         if (chromium) {
           const std::filesystem::path dir = settings.out / "pictures" / ("plan_" + hand_name);

@@ -1,7 +1,8 @@
 #pragma once
-// An output directory written all at once: the files of `graspdb export-grasps` and `render`
-// go into a new directory beside it first and are moved into place only when every one is
-// written, so a failure leaves nothing half-written behind.
+// Outputs written all at once: the files of `graspdb export-grasps` and `render` go into a new
+// directory beside the output directory first and are moved into place only when every one is
+// written, and a page of `graspdb view` into a file beside it, renamed when whole; so a failure
+// leaves nothing half-written behind.
 
 #include <unistd.h>
 
@@ -56,6 +57,26 @@ inline void write_output_directory(const std::string& out_text, const std::vecto
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(staging, ec);
     throw Error(out_text, "--out", e.code().message());
+  }
+}
+
+/// Writes `bytes` to `out` through a file beside it, renamed into place when whole. Throws
+/// `Error` naming `out`.
+inline void write_output_file(const std::string& out, const std::string& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path path(out);
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(out, "--out", "is a directory, not a page file");
+  const fs::path staging = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(getpid()));
+  try {
+    write_file_bytes(staging, bytes);
+    fs::rename(staging, path);
+  } catch (const Error& e) {
+    fs::remove(staging, ec);
+    throw Error(out, "--out", e.reason());
+  } catch (const fs::filesystem_error& e) {
+    fs::remove(staging, ec);
+    throw Error(out, "--out", e.code().message());
   }
 }
 

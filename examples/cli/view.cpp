@@ -12,6 +12,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json.hpp"
+#include "output_directory.hpp"
 #include "view_page.hpp"
 #include "graspdb/core/error.hpp"
 
@@ -25,7 +26,7 @@ int run_view(const Words& words) {
   const ViewerAssets assets = viewer_assets_or_error();
   const ViewerScene scene = view_scene_from_arguments(args);
   const std::string page = viewer_page_html(scene, assets);
-  write_view_page(*out, page);
+  write_output_file(*out, page);
   std::size_t grasps = 0;
   for (const ViewerGraspSet& set : scene.sets) grasps += set.grasps.size();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,12 +4,9 @@
 // result's `mesh`, or --mesh FILE), or --db FILE with --model NAME and --hand H to show one
 // model or hand of a database instead of all (exchange/viewer_scene.hpp, viewer_page.hpp).
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
@@ -17,7 +14,6 @@
 #include "scaled_mesh.hpp"
 #include "viewer_assets.hpp"
 #include "graspdb/core/error.hpp"
-#include "graspdb/core/file_bytes.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/database/store_grasp_source.hpp"
 #include "graspdb/dataset/graspable_size.hpp"
@@ -194,26 +190,6 @@ inline ViewerScene view_scene_from_arguments(const Arguments& args) {
 inline std::string view_page_from_arguments(const Arguments& args) {
   const ViewerAssets assets = viewer_assets_or_error();
   return viewer_page_html(view_scene_from_arguments(args), assets);
-}
-
-/// Writes `bytes` to `out` through a file beside it, renamed into place when whole. Throws
-/// `Error` naming `out`.
-inline void write_view_page(const std::string& out, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path path(out);
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw Error(out, "--out", "is a directory, not a page file");
-  const fs::path staging = path.parent_path() / ("." + path.filename().string() + ".partial-" + std::to_string(getpid()));
-  try {
-    write_file_bytes(staging, bytes);
-    fs::rename(staging, path);
-  } catch (const Error& e) {
-    fs::remove(staging, ec);
-    throw Error(out, "--out", e.reason());
-  } catch (const fs::filesystem_error& e) {
-    fs::remove(staging, ec);
-    throw Error(out, "--out", e.code().message());
-  }
 }
 
 }  // namespace graspdb::cli
