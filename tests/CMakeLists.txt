@@ -44,7 +44,11 @@ foreach(module IN LISTS GRASPDB_TEST_MODULES)
     GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
   set_target_properties(${target} PROPERTIES
     UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRASPDB_TEST_UNITY_BATCH})
-  graspdb_add_suite_tests(${target} ${module})
+  if(module STREQUAL "browser")
+    graspdb_add_suite_tests(${target} ${module} SKIPS_SHOWN)
+  else()
+    graspdb_add_suite_tests(${target} ${module})
+  endif()
 endforeach()
 
 # The custom-hand test includes the example's hand header (examples/custom_hand/).
