@@ -26,42 +26,16 @@
 #include "grasp_result.hpp"
 #include "json.hpp"
 #include "output_directory.hpp"
-#include "scaled_mesh.hpp"
 #include "graspdb/core/error.hpp"
-#include "graspdb/dataset/graspable_size.hpp"
 #include "graspdb/exchange/moveit_grasp.hpp"
 #include "graspdb/exchange/moveit_json.hpp"
 #include "graspdb/exchange/moveit_yaml.hpp"
 #include "graspdb/exchange/posed_hand_mesh.hpp"
-#include "graspdb/geometry/io/load_mesh.hpp"
 #include "graspdb/geometry/io/obj.hpp"
 #include "graspdb/geometry/io/ply.hpp"
 #include "graspdb/hand/registry.hpp"
 
 namespace graspdb::cli {
-
-namespace {
-
-/// The object's mesh as the result's grasps were planned on: a database model's `rescale`
-/// first, then `scale`, each about the centre of mass (as `graspdb plan` and `grasp` did).
-TriMesh exported_object_mesh(const std::string& path, double scale, double rescale) {
-  if (rescale == 1.0) return load_scaled_mesh(path, scale);
-  try {
-    return scaled_model_mesh(load_mesh(path), rescale, scale);
-  } catch (const Error& e) {
-    if (e.input() == path) throw;
-    throw error_of(path, "at rescale " + std::to_string(rescale), e);
-  }
-}
-
-/// "grasp_007" for grasp 7: file names and MoveIt ids sort in rank order.
-std::string export_grasp_name(std::size_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "grasp_%03zu", index);
-  return name;
-}
-
-}  // namespace
 
 int run_export_grasps(const Words& words) {
   const Arguments args(words, {"--format", "--out", "--mesh", "--frame", "--hand-frame", "--touch", "--approach"}, {});
@@ -90,7 +64,7 @@ int run_export_grasps(const Words& words) {
     if (*format == "moveit") {
       std::vector<MoveItGrasp> messages;
       for (std::size_t i = 0; i < result.grasps.size(); ++i) {
-        messages.push_back(moveit_grasp(hand, result.grasps[i], export_grasp_name(i), moveit,
+        messages.push_back(moveit_grasp(hand, result.grasps[i], result_grasp_name(i), moveit,
                                         input + " grasps." + std::to_string(i)));
       }
       files.emplace_back("grasps.yaml", format_moveit_yaml(messages));
@@ -104,15 +78,15 @@ int run_export_grasps(const Words& words) {
     } else {
       throw Error(input, "mesh", "the result names no mesh: give --mesh FILE");
     }
-    const TriMesh object = exported_object_mesh(mesh_path, result.scale, result.rescale);
+    const TriMesh object = load_result_mesh(mesh_path, result.scale, result.rescale);
     const HandShapeMeshes meshes(hand);
     for (std::size_t i = 0; i < result.grasps.size(); ++i) {
       const TriMesh scene = grasp_scene_mesh(object, meshes, hand, result.grasps[i],
                                              input + " grasps." + std::to_string(i));
       if (*format == "obj") {
-        files.emplace_back(export_grasp_name(i) + ".obj", format_obj(scene));
+        files.emplace_back(result_grasp_name(i) + ".obj", format_obj(scene));
       } else {
-        files.emplace_back(export_grasp_name(i) + ".ply", format_ply(scene));
+        files.emplace_back(result_grasp_name(i) + ".ply", format_ply(scene));
       }
     }
     return 0;

@@ -140,16 +140,21 @@
   const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 100);
   camera.up.set(0, 0, 1);
   world.add(camera);
-  world.add(new THREE.HemisphereLight(0xffffff, 0x505050, 0.75));
-  const key_light = new THREE.DirectionalLight(0xffffff, 0.55);
-  key_light.position.set(0.4, 0.6, 1);
-  camera.add(key_light);
+  world.add(new THREE.HemisphereLight(0xffffff, 0x606060, 0.7));
+  world.add(new THREE.AmbientLight(0xffffff, 0.2));
+  // A key light that moves with the camera, from above its right shoulder (light and target
+  // both in the camera's frame, so every view is lit alike).
+  const key_light = new THREE.DirectionalLight(0xffffff, 0.6);
+  key_light.position.set(0.5, 0.8, 0);
+  key_light.target.position.set(0, 0, -1);
+  camera.add(key_light, key_light.target);
   const controls = new THREE.OrbitControls(camera, renderer.domElement);
   controls.screenSpacePanning = true;
   controls.addEventListener('change', () => draw());
 
   const object_material = new THREE.MeshLambertMaterial({ color: colours.object, side: THREE.DoubleSide });
-  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand });
+  // A little transparent, so that the object and the contacts show through the fingers.
+  const hand_material = new THREE.MeshLambertMaterial({ color: colours.hand, transparent: true, opacity: 0.85 });
   const ghost_material = new THREE.MeshLambertMaterial({
     color: colours.ghost, transparent: true, opacity: 0.28, depthWrite: false });
   const contact_material = new THREE.MeshBasicMaterial({ color: colours.contact });
@@ -290,10 +295,24 @@
   function fit_object() {
     fit(new THREE.Box3().setFromObject(object_mesh), current_direction());
   }
+  // The view across the grasp: from the side of the line from the object to the palm (so the
+  // palm does not hide the object), a little above it and a little away from the hand.
+  function grasp_direction() {
+    if (!hand_group.children.length) return default_direction;
+    const object_centre = new THREE.Box3().setFromObject(object_mesh).getCenter(new THREE.Vector3());
+    const to_palm = hand_group.children[0].position.clone().sub(object_centre);
+    if (to_palm.lengthSq() === 0) return default_direction;
+    to_palm.normalize();
+    const side = new THREE.Vector3(0, 0, 1).cross(to_palm);
+    if (side.lengthSq() < 1e-6) side.set(1, 0, 0).cross(to_palm);
+    side.normalize();
+    const up = to_palm.clone().cross(side);
+    return side.addScaledVector(up, 0.45).addScaledVector(to_palm, -0.3).normalize();
+  }
   function reset_view() {
     const box = new THREE.Box3().setFromObject(object_mesh);
     if (state.hand && hand_group.children.length) box.expandByObject(hand_group);
-    fit(box, default_direction);
+    fit(box, grasp_direction());
   }
 
   function show_set(set_index) {
