@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// `Hand<H>`: the model every hand algorithm runs on, built once from a hand policy's tables
-/// (concepts.hpp). It checks the tables, precomputes the constant part of each DH row, flattens
+/// (concepts.hpp). It checks the tables, precomputes the constant parts of each joint's
+/// transform (its origin, its DH tail; a fixed joint's whole transform), flattens
 /// the link geometry into one array of convex shapes, and derives what the motion queries
 /// need: which joints move which links, how far a link can move per radian of each joint,
 /// and which link pairs may collide. Immutable after construction, so one `Hand` serves any
@@ -42,7 +43,7 @@ class Hand {
   using Dofs = Eigen::Matrix<double, dof, 1>;
   /// Eigengrasp amplitudes.
   using Amplitudes = Eigen::Matrix<double, eigengrasp_dim, 1>;
-  /// Joint values `ratio * q` (before the DH offset).
+  /// Joint values `ratio * q` (before the offset; 0 for fixed joints).
   using JointValues = Eigen::Matrix<double, joint_count, 1>;
   using EigengraspBasis = Eigen::Matrix<double, dof, eigengrasp_dim>;
   /// Pose of every link in the palm frame, palm first.
@@ -69,12 +70,22 @@ class Hand {
   /// `q` clamped into the DOF limits.
   Dofs clamp(const Dofs& q) const noexcept { return q.cwiseMax(lower_).cwiseMin(upper_); }
 
-  /// Joint values that follow the DOFs: `ratio * q` for every joint.
+  /// Whether joint j follows a DOF (is not a fixed joint).
+  bool follows_dof(int j) const noexcept { return joint(j).kind != JointKind::fixed; }
+
+  /// Joint values that follow the DOFs: `ratio * q` for every joint, 0 for fixed joints.
   JointValues joint_values(const Dofs& q) const noexcept {
     JointValues v;
-    for (int j = 0; j < joint_count; ++j) v[j] = joint(j).ratio * q[joint(j).dof];
+    for (int j = 0; j < joint_count; ++j) v[j] = follows_dof(j) ? joint(j).ratio * q[joint(j).dof] : 0.0;
     return v;
   }
+
+  /// Joint j's frame (its `origin`) in the frame before it; its axis runs through this
+  /// frame's origin. The identity for a DH row, and for a fixed joint (whose origin is part of
+  /// its constant transform).
+  const Pose& joint_origin(int j) const noexcept { return joint_origin_[static_cast<std::size_t>(j)]; }
+  /// Joint j's unit axis in its joint frame (`joint_origin`): z for a DH row.
+  const Vec3& joint_axis(int j) const noexcept { return axis_[static_cast<std::size_t>(j)]; }
 
   /// The base of chain `c` in the palm frame.
   const Pose& chain_base(int c) const noexcept { return chain_base_[static_cast<std::size_t>(c)]; }
@@ -98,13 +109,13 @@ class Hand {
   int shape_link(int s) const noexcept { return shape_link_[static_cast<std::size_t>(s)]; }
   /// Radius of a ball about link k's frame origin containing its shapes (m).
   double link_radius(int k) const noexcept { return link_radius_[static_cast<std::size_t>(k)]; }
-  /// Whether joint j moves link k (j is in k's chain, at or before k's joint).
+  /// Whether joint j moves link k (j is a moving joint in k's chain, at or before k's joint).
   bool moves(int j, int k) const noexcept {
     const int kj = link(k).joint;
-    return kj >= 0 && joint(j).chain == link(k).chain && j <= kj;
+    return kj >= 0 && follows_dof(j) && joint(j).chain == link(k).chain && j <= kj;
   }
   /// An upper bound on how far any point of link k moves per unit change of joint j's value
-  /// (m/rad for revolute joints: the largest distance from j's axis to k's points over all
+  /// (m/rad for revolute joints: a bound on the distance from j's axis to k's points over all
   /// postures; 1 for prismatic joints); 0 when j does not move k.
   double reach(int j, int k) const noexcept {
     return reach_[static_cast<std::size_t>(j) * link_count + static_cast<std::size_t>(k)];
@@ -148,17 +159,20 @@ class Hand {
     }
   }
 
-  /// The transform of joint j's DH row at joint value `value`.
+  /// The transform of joint j at joint value `value` (spec.hpp: O * M(value) * DH tail).
   Pose joint_transform(int j, double value) const noexcept {
     const JointSpec& s = joint(j);
-    Pose rz = Pose::Identity();
+    const std::size_t i = static_cast<std::size_t>(j);
+    if (s.kind == JointKind::fixed) return tail_[i];
+    Pose motion = Pose::Identity();
     if (s.kind == JointKind::revolute) {
-      rz.linear() = Eigen::AngleAxisd(value + s.offset, Vec3::UnitZ()).toRotationMatrix();
+      motion.linear() = Eigen::AngleAxisd(value + s.offset, axis_[i]).toRotationMatrix();
     } else {
-      rz.linear() = Eigen::AngleAxisd(s.offset, Vec3::UnitZ()).toRotationMatrix();
-      rz.translation().z() = value;
+      motion.linear() = Eigen::AngleAxisd(s.offset, axis_[i]).toRotationMatrix();
+      motion.translation() = value * axis_[i];
     }
-    return rz * fixed_[static_cast<std::size_t>(j)];
+    if (!has_origin_[i]) return motion * tail_[i];
+    return joint_origin_[i] * (motion * tail_[i]);
   }
 
  private:
@@ -181,18 +195,35 @@ class Hand {
       if (s.chain < 0 || s.chain >= chain_count) fail(where, "chain index out of range");
       if (s.chain < previous_chain) fail(where, "joints must be listed chain by chain");
       previous_chain = s.chain;
-      if (s.dof < 0 || s.dof >= dof) fail(where, "dof index out of range");
-      if (!(std::isfinite(s.ratio) && s.ratio != 0.0 && std::isfinite(s.offset) &&
+      const bool fixed = s.kind == JointKind::fixed;
+      if (fixed && s.dof != -1) fail(where, "is fixed, so follows no DOF: dof must be -1");
+      if (!fixed && (s.dof < 0 || s.dof >= dof)) fail(where, "dof index out of range");
+      if (!(std::isfinite(s.ratio) && (fixed || s.ratio != 0.0) && std::isfinite(s.offset) &&
             std::isfinite(s.d) && std::isfinite(s.a) && std::isfinite(s.alpha) &&
             std::isfinite(s.lower) && std::isfinite(s.upper) && s.lower <= s.upper)) {
         fail(where, "needs a non-zero finite ratio, finite DH values and lower <= upper");
       }
+      if (fixed && !(s.lower <= 0.0 && 0.0 <= s.upper)) fail(where, "is fixed at 0, outside its limits");
+      const Vec3 axis = to_vec3(s.axis);
+      if (!(to_vec3(s.origin.xyz).allFinite() && to_vec3(s.origin.rpy).allFinite() &&
+            axis.allFinite())) {
+        fail(where, "origin and axis must be finite");
+      }
+      if (!(axis.norm() > 1e-12)) fail(where, "axis has zero length");
     }
     if (links_.size() != static_cast<std::size_t>(link_count)) {
       fail("links()", "has " + std::to_string(links_.size()) + " links, link_count is " +
                           std::to_string(link_count));
     }
     if (links_[0].joint != -1) fail("link 0", "must be the palm (joint -1)");
+    for (int c = 0; c < chain_count; ++c) {
+      const ChainSpec& s = H::chains[static_cast<std::size_t>(c)];
+      if (!(to_vec3(s.translation).allFinite() && to_vec3(s.rpy).allFinite() &&
+            to_vec3(s.axis_angle.axis).allFinite() && std::isfinite(s.axis_angle.angle) &&
+            (s.axis_angle.angle == 0.0 || to_vec3(s.axis_angle.axis).norm() > 1e-12))) {
+        fail("chain " + std::to_string(c), "base must be finite, with a non-zero axis when turned");
+      }
+    }
     for (int k = 0; k < link_count; ++k) {
       const LinkSpec& l = link(k);
       const std::string where = "link " + std::to_string(k) + " '" + std::string(l.name) + "'";
@@ -220,6 +251,21 @@ class Hand {
     if (!approach_frame_.matrix().allFinite()) fail("approach_frame()", "not finite");
   }
 
+  /// A bound (m) on the distance from joint m's frame origin to joint m+1's over all joint
+  /// values: m's DH tail and sliding, then m+1's origin offset.
+  double frame_step(int m) const noexcept {
+    const JointSpec& s = joint(m);
+    const double next = (joint_origin_[static_cast<std::size_t>(m) + 1].translation()).norm();
+    if (s.kind == JointKind::fixed) return tail_[static_cast<std::size_t>(m)].translation().norm() + next;
+    if (s.kind == JointKind::revolute) return std::hypot(s.a, s.d) + next;
+    const double stroke = std::max(std::abs(s.lower), std::abs(s.upper));
+    if (axis_[static_cast<std::size_t>(m)] == Vec3::UnitZ()) {
+      // Sliding along z, as a DH row's d.
+      return std::hypot(s.a, std::max(std::abs(s.d + s.lower), std::abs(s.d + s.upper))) + next;
+    }
+    return std::hypot(s.a, s.d) + stroke + next;
+  }
+
   void precompute() {
     for (int d = 0; d < dof; ++d) {
       lower_[d] = dof_spec(d).lower;
@@ -229,6 +275,7 @@ class Hand {
     // A DOF's limits are also those its joints' limits allow (GraspIt!'s DOF::updateMinMax).
     for (int j = 0; j < joint_count; ++j) {
       const JointSpec& s = joint(j);
+      if (!follows_dof(j)) continue;
       const double a = s.lower / s.ratio, b = s.upper / s.ratio;
       lower_[s.dof] = std::max(lower_[s.dof], std::min(a, b));
       upper_[s.dof] = std::min(upper_[s.dof], std::max(a, b));
@@ -241,11 +288,7 @@ class Hand {
     origin_ = clamp(H::eigengrasp_origin());
 
     for (int c = 0; c < chain_count; ++c) {
-      const ChainSpec& s = H::chains[static_cast<std::size_t>(c)];
-      Pose base = Pose::Identity();
-      base.translation() = Vec3(s.translation[0], s.translation[1], s.translation[2]);
-      base.linear() = rotation_from(s.rotation);
-      chain_base_[static_cast<std::size_t>(c)] = base;
+      chain_base_[static_cast<std::size_t>(c)] = chain_base_pose(H::chains[static_cast<std::size_t>(c)]);
       chain_joints_[static_cast<std::size_t>(c)] = {joint_count, joint_count};
     }
     for (int j = joint_count; j-- > 0;) chain_joints_[static_cast<std::size_t>(joint(j).chain)].first = j;
@@ -253,11 +296,24 @@ class Hand {
       auto& range = chain_joints_[static_cast<std::size_t>(joint(j).chain)];
       range.second = j + 1;
       const JointSpec& s = joint(j);
+      const std::size_t i = static_cast<std::size_t>(j);
       Pose f = Pose::Identity();
       f.translation() = Vec3(s.a, 0.0, s.d);
       f.linear() = Eigen::AngleAxisd(s.alpha, Vec3::UnitX()).toRotationMatrix();
-      fixed_[static_cast<std::size_t>(j)] = f;
-      joint_link_[static_cast<std::size_t>(j)] = -1;
+      axis_[i] = to_vec3(s.axis).normalized();
+      joint_origin_[i] = origin_pose(s.origin);
+      has_origin_[i] = s.origin.xyz != std::array<double, 3>{0.0, 0.0, 0.0} ||
+                       s.origin.rpy != std::array<double, 3>{0.0, 0.0, 0.0};
+      if (s.kind == JointKind::fixed) {
+        // Constant: fold the origin and the offset turn into one transform.
+        Pose turn = Pose::Identity();
+        turn.linear() = Eigen::AngleAxisd(s.offset, axis_[i]).toRotationMatrix();
+        f = joint_origin_[i] * turn * f;
+        joint_origin_[i] = Pose::Identity();
+        has_origin_[i] = false;
+      }
+      tail_[i] = f;
+      joint_link_[i] = -1;
     }
     for (auto& range : chain_joints_) {
       if (range.first == joint_count) range.second = joint_count;
@@ -281,9 +337,10 @@ class Hand {
       link_shapes_[static_cast<std::size_t>(k)] = {first, static_cast<int>(shapes_.size())};
       link_radius_[static_cast<std::size_t>(k)] = radius;
     }
-    // Reach: the points of link k are rigid in the frame before its own joint kj, up to the
-    // turn about that joint's axis, so their distance from kj's axis origin is a constant
-    // (bounded per shape); from an earlier joint j's origin add the DH offsets in between.
+    // Reach: the points of link k are rigid in joint kj's frame (after its origin), up to the
+    // motion about that joint's axis, so their distance from the frame's origin (on the axis)
+    // is bounded per shape; from an earlier joint j's origin add the distances between the
+    // joint frames' origins in between (a fixed joint's frame is the one before it).
     reach_.assign(static_cast<std::size_t>(joint_count) * link_count, 0.0);
     for (int k = 1; k < link_count; ++k) {
       const int kj = link(k).joint;
@@ -292,7 +349,7 @@ class Hand {
       for (int sh = first; sh < last; ++sh) {
         const PlacedShape& p = shapes_[static_cast<std::size_t>(sh)];
         const double r = std::visit([](const auto& shape) { return shape.bounding_radius(); }, p.shape);
-        own = std::max(own, (fixed_[static_cast<std::size_t>(kj)] * p.offset.translation()).norm() + r);
+        own = std::max(own, (tail_[static_cast<std::size_t>(kj)] * p.offset.translation()).norm() + r);
       }
       if (joint(kj).kind == JointKind::prismatic) {
         own = link_radius(k) + std::max(std::abs(joint(kj).lower), std::abs(joint(kj).upper)) +
@@ -305,12 +362,7 @@ class Hand {
           continue;
         }
         double r = own;
-        for (int m = j; m < kj; ++m) {
-          const JointSpec& s = joint(m);
-          double d = std::abs(s.d);
-          if (s.kind == JointKind::prismatic) d = std::max(std::abs(s.d + s.lower), std::abs(s.d + s.upper));
-          r += std::hypot(s.a, d);
-        }
+        for (int m = j; m < kj; ++m) r += frame_step(m);
         reach_[static_cast<std::size_t>(j) * link_count + k] = r;
       }
     }
@@ -329,7 +381,12 @@ class Hand {
   Dofs origin_;
   std::array<Pose, chain_count> chain_base_;
   std::array<std::pair<int, int>, chain_count> chain_joints_;
-  std::array<Pose, joint_count> fixed_;
+  /// Per joint: the DH tail `Tz(d) Tx(a) Rx(alpha)` (a fixed joint's whole transform), the
+  /// origin, whether it is not the identity, and the unit axis.
+  std::array<Pose, joint_count> tail_;
+  std::array<Pose, joint_count> joint_origin_;
+  std::array<bool, joint_count> has_origin_;
+  std::array<Vec3, joint_count> axis_;
   std::array<int, joint_count> joint_link_;
   std::array<int, chain_count> chain_tip_;
   std::vector<PlacedShape> shapes_;
