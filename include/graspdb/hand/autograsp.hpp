@@ -92,7 +92,7 @@ AutograspResult<H> autograsp(const Hand<H>& hand, const HandState<H>& state, con
   // Joints held by a breakaway clutch at the start stay held while closing.
   for (int j = 0; j < joints; ++j) {
     const JointSpec& s = hand.joint(j);
-    if (std::abs(v[j] - s.ratio * q[s.dof]) > 1e-12) stopped[static_cast<std::size_t>(j)] = true;
+    if (hand.follows_dof(j) && std::abs(v[j] - s.ratio * q[s.dof]) > 1e-12) stopped[static_cast<std::size_t>(j)] = true;
   }
   const Pose palm = palm_pose(hand, state);
   typename Hand<H>::LinkPoses local;
@@ -120,7 +120,8 @@ AutograspResult<H> autograsp(const Hand<H>& hand, const HandState<H>& state, con
     }
     for (int j = 0; j < joints; ++j) {
       const JointSpec& s = hand.joint(j);
-      v_rate[j] = moving[static_cast<std::size_t>(s.dof)] && !stopped[static_cast<std::size_t>(j)]
+      v_rate[j] = hand.follows_dof(j) && moving[static_cast<std::size_t>(s.dof)] &&
+                          !stopped[static_cast<std::size_t>(j)]
                       ? s.ratio * rate[s.dof]
                       : 0.0;
     }
@@ -166,6 +167,7 @@ AutograspResult<H> autograsp(const Hand<H>& hand, const HandState<H>& state, con
   // Joints that followed their DOF take its exact value (no drift from the summed steps).
   for (int j = 0; j < joints; ++j) {
     const JointSpec& s = hand.joint(j);
+    if (!hand.follows_dof(j)) continue;
     if (!stopped[static_cast<std::size_t>(j)] || std::abs(v[j] - s.ratio * q[s.dof]) < 1e-12) {
       result.state.joints[j] = s.ratio * q[s.dof];
     }

@@ -56,7 +56,7 @@ double state_distance(const HandState<H>& a, const HandState<H>& b, double objec
   return std::max(translation, 0.5 * angle / std::numbers::pi);
 }
 
-/// Prints the pose as position (m) and `w x y z` quaternion, then the DOFs (rad).
+/// Prints the pose as position (m) and `w x y z` quaternion, then the DOFs (rad, or m for prismatic DOFs).
 template <HandModel H>
 std::ostream& operator<<(std::ostream& os, const HandState<H>& s) {
   const Quat q(s.pose.linear());

@@ -219,6 +219,7 @@ FreeResult<H> open_until_free(const Hand<H>& hand, const HandState<H>& state,
     const auto [first, last] = hand.chain_joints(c);
     Dofs opening = Dofs::Zero();  // signed open range of each DOF driving this chain
     for (int j = first; j < last; ++j) {
+      if (!hand.follows_dof(j)) continue;
       const int d = hand.joint(j).dof;
       const double v = hand.velocity()[d];
       if (v > 0.0) opening[d] = hand.lower()[d] - base.dofs[d];
@@ -230,7 +231,7 @@ FreeResult<H> open_until_free(const Hand<H>& hand, const HandState<H>& state,
       s.dofs = base.dofs + t * opening;
       for (int j = 0; j < Hand<H>::joint_count; ++j) {
         const JointSpec& spec = hand.joint(j);
-        if (opening[spec.dof] == 0.0) continue;
+        if (!hand.follows_dof(j) || opening[spec.dof] == 0.0) continue;
         const double follow = spec.ratio * s.dofs[spec.dof];
         const bool shrinking = spec.ratio * opening[spec.dof] < 0.0;
         s.joints[j] = shrinking ? std::min(base.joints[j], follow) : std::max(base.joints[j], follow);
@@ -263,7 +264,7 @@ FreeResult<H> open_until_free(const Hand<H>& hand, const HandState<H>& state,
     for (int k = 1; k < Hand<H>::link_count; ++k) {
       double motion = 0.0;
       for (int j = first; j < last; ++j) {
-        motion += std::abs(hand.joint(j).ratio * opening[hand.joint(j).dof]) * hand.reach(j, k);
+        if (hand.follows_dof(j)) motion += std::abs(hand.joint(j).ratio * opening[hand.joint(j).dof]) * hand.reach(j, k);
       }
       reach = std::max(reach, motion);
     }

@@ -4,7 +4,8 @@
 /// would push an object, which the planners' search energies score before any real contact
 /// exists (GraspIt!'s `virtual/*.xml` files). A policy may list its own (`H::virtual_contacts()`,
 /// a `std::vector<VirtualContact>`); otherwise they are derived from the geometry at the
-/// eigengrasp origin: on every link its own closing joint moves, the point where the ray from
+/// eigengrasp origin: on every link its own closing joint moves (or, for a link on a fixed
+/// joint, the nearest moving joint before it), the point where the ray from
 /// the link shape's centre along the closing direction leaves the shape; on each fingertip the
 /// same from just inside the fingertip point; on the palm four points of the working surface around the approach frame,
 /// a quarter of the palm's extent from it, pushing along the approach direction.
@@ -76,19 +77,28 @@ std::vector<VirtualContact> virtual_contacts(const Hand<H>& hand) {
     for (int c = 0; c < Hand<H>::chain_count; ++c) {
       Pose before = hand.chain_base(c);
       const auto [first, last] = hand.chain_joints(c);
+      // The moving joint nearest before (or at) j in the chain: a link carried by a fixed
+      // joint closes as that joint moves it.
+      double closing = 0.0;
+      Vec3 axis = Vec3::UnitZ(), axis_point = Vec3::Zero();
+      bool turning = true;
       for (int j = first; j < last; ++j) {
         const Pose after = before * hand.joint_transform(j, joints[j]);
         const JointSpec& js = hand.joint(j);
-        const double closing = hand.velocity()[js.dof] * js.ratio;
+        if (hand.follows_dof(j)) {
+          const Pose frame = before * hand.joint_origin(j);
+          closing = hand.velocity()[js.dof] * js.ratio;
+          axis = frame.linear() * hand.joint_axis(j);
+          axis_point = frame.translation();
+          turning = js.kind == JointKind::revolute;
+        }
         int k = -1;
         for (int m = 1; m < Hand<H>::link_count; ++m) {
           if (hand.link(m).joint == j) k = m;
         }
         if (k > 0 && closing != 0.0) {
-          const Vec3 axis = before.linear().col(2);
           const auto direction_at = [&](const Vec3& p_palm) {
-            const Vec3 v = js.kind == JointKind::revolute ? Vec3(axis.cross(p_palm - before.translation()))
-                                                          : axis;
+            const Vec3 v = turning ? Vec3(axis.cross(p_palm - axis_point)) : axis;
             return Vec3((closing > 0.0 ? 1.0 : -1.0) * v.normalized());
           };
           const auto [sf, sl] = hand.link_shapes(k);

@@ -242,6 +242,7 @@ template <HandModel H>
 double two_fixed_steps(const Hand<H>& hand) {
   double fastest = 0.0;
   for (int j = 0; j < Hand<H>::joint_count; ++j) {
+    if (!hand.follows_dof(j)) continue;
     fastest = std::max(fastest, std::abs(hand.joint(j).ratio * hand.velocity()[hand.joint(j).dof]));
   }
   return 2.0 * SteppedAutograspOptions{}.step * fastest;
