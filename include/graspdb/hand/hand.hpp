@@ -163,14 +163,16 @@ class Hand {
   Pose joint_transform(int j, double value) const noexcept {
     const JointSpec& s = joint(j);
     const std::size_t i = static_cast<std::size_t>(j);
-    if (s.kind == JointKind::fixed) return tail_[i];
     Pose motion = Pose::Identity();
-    if (s.kind == JointKind::revolute) {
-      motion.linear() = Eigen::AngleAxisd(value + s.offset, axis_[i]).toRotationMatrix();
-    } else {
-      motion.linear() = Eigen::AngleAxisd(s.offset, axis_[i]).toRotationMatrix();
-      motion.translation() = value * axis_[i];
+    if (dh_revolute_[i]) {
+      // The common case first, as the DH rows always computed it.
+      motion.linear() = Eigen::AngleAxisd(value + s.offset, Vec3::UnitZ()).toRotationMatrix();
+      return motion * tail_[i];
     }
+    if (s.kind == JointKind::fixed) return tail_[i];
+    const double angle = s.kind == JointKind::revolute ? value + s.offset : s.offset;
+    motion.linear() = Eigen::AngleAxisd(angle, axis_[i]).toRotationMatrix();
+    if (s.kind == JointKind::prismatic) motion.translation() = value * axis_[i];
     if (!has_origin_[i]) return motion * tail_[i];
     return joint_origin_[i] * (motion * tail_[i]);
   }
@@ -313,6 +315,7 @@ class Hand {
         has_origin_[i] = false;
       }
       tail_[i] = f;
+      dh_revolute_[i] = s.kind == JointKind::revolute && !has_origin_[i] && axis_[i] == Vec3::UnitZ();
       joint_link_[i] = -1;
     }
     for (auto& range : chain_joints_) {
@@ -382,11 +385,13 @@ class Hand {
   std::array<Pose, chain_count> chain_base_;
   std::array<std::pair<int, int>, chain_count> chain_joints_;
   /// Per joint: the DH tail `Tz(d) Tx(a) Rx(alpha)` (a fixed joint's whole transform), the
-  /// origin, whether it is not the identity, and the unit axis.
+  /// origin, whether it is not the identity, the unit axis, and whether the joint is a plain
+  /// DH revolute row (turning about z, no origin: forward kinematics' fast path).
   std::array<Pose, joint_count> tail_;
   std::array<Pose, joint_count> joint_origin_;
   std::array<bool, joint_count> has_origin_;
   std::array<Vec3, joint_count> axis_;
+  std::array<bool, joint_count> dh_revolute_;
   std::array<int, joint_count> joint_link_;
   std::array<int, chain_count> chain_tip_;
   std::vector<PlacedShape> shapes_;
