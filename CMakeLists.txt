@@ -34,6 +34,20 @@ target_include_directories(graspdb INTERFACE
 target_link_libraries(graspdb INTERFACE
   Eigen3::Eigen ccd NLopt::nlopt Qhull::qhull_r SQLite::SQLite3 Threads::Threads)
 
+# Reading a hand's URDF (graspdb/hand/urdf/read_urdf_hand.hpp) needs urdfdom (Debian's
+# liburdfdom-dev); without it everything else builds and the URDF tests are left out.
+find_package(urdfdom QUIET CONFIG)
+if(urdfdom_FOUND AND TARGET urdfdom::urdfdom_model)
+  add_library(graspdb_urdf INTERFACE)
+  add_library(graspdb::urdf ALIAS graspdb_urdf)
+  target_link_libraries(graspdb_urdf INTERFACE graspdb urdfdom::urdfdom_model)
+else()
+  message(STATUS "urdfdom not found: the URDF hand reader and its tests are not built")
+endif()
+# The headers that include urdfdom's: the standalone-header check compiles them only with it.
+set(GRASPDB_URDFDOM_HEADERS graspdb/hand/urdf/read_urdf_hand.hpp
+    graspdb/hand/urdf/detail/urdfdom_model.hpp)
+
 install(TARGETS graspdb EXPORT graspdbTargets)
 install(DIRECTORY include/graspdb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(GRASPDB_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/graspdb/cmake)

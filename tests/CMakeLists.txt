@@ -20,6 +20,10 @@ file(GLOB GRASPDB_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_D
 if(TARGET graspdb_cli)
   list(APPEND GRASPDB_TEST_MODULES browser)
 endif()
+# Another tests the URDF reader (hand/urdf/), apart from hand's because it needs urdfdom.
+if(TARGET graspdb::urdf)
+  list(APPEND GRASPDB_TEST_MODULES urdf)
+endif()
 foreach(module IN LISTS GRASPDB_TEST_MODULES)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     continue()
@@ -50,6 +54,10 @@ foreach(module IN LISTS GRASPDB_TEST_MODULES)
     graspdb_add_suite_tests(${target} ${module})
   endif()
 endforeach()
+
+if(TARGET test_urdf)
+  target_link_libraries(test_urdf PRIVATE graspdb::urdf)
+endif()
 
 # The custom-hand test includes the example's hand header (examples/custom_hand/).
 if(TARGET test_hand)
@@ -108,6 +116,9 @@ option(GRASPDB_CHECK_STANDALONE_HEADERS "Check that every public header compiles
 if(GRASPDB_CHECK_STANDALONE_HEADERS)
   file(GLOB_RECURSE GRASPDB_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
        ${PROJECT_SOURCE_DIR}/include/graspdb/*.hpp)
+  if(NOT TARGET graspdb::urdf)
+    list(REMOVE_ITEM GRASPDB_PUBLIC_HEADERS ${GRASPDB_URDFDOM_HEADERS})
+  endif()
   set(header_units)
   foreach(header IN LISTS GRASPDB_PUBLIC_HEADERS)
     string(MAKE_C_IDENTIFIER ${header} unit)
@@ -117,6 +128,9 @@ if(GRASPDB_CHECK_STANDALONE_HEADERS)
   endforeach()
   add_library(test_standalone_headers OBJECT ${header_units})
   target_link_libraries(test_standalone_headers PRIVATE graspdb::graspdb)
+  if(TARGET graspdb::urdf)
+    target_link_libraries(test_standalone_headers PRIVATE graspdb::urdf)
+  endif()
   graspdb_set_warnings(test_standalone_headers)
   set_target_properties(test_standalone_headers PROPERTIES
     CXX_COMPILER_LAUNCHER ${CMAKE_CURRENT_SOURCE_DIR}/support/syntax_only.sh)

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="floating">
+  <link name="palm"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j1" type="revolute"><parent link="palm"/><child link="a"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="free" type="floating"><parent link="palm"/><child link="b"/></joint>
+</robot>
