@@ -89,6 +89,26 @@ TEST(BrokenUrdfs, AMimicChainThatLoopsIsRefused) {
       names(refusal_of("mimic_loop.urdf"), "mimic_loop.urdf", {"joint '", "mimic chain loops"}));
 }
 
+TEST(BrokenUrdfs, AJointThatMimicsItselfIsRefused) {
+  EXPECT_TRUE(
+      names(refusal_of("self_mimic.urdf"), "self_mimic.urdf", {"joint 'echo'", "mimics itself"}));
+}
+
+TEST(BrokenUrdfs, AMimicOfAFixedJointIsRefused) {
+  EXPECT_TRUE(names(refusal_of("mimic_of_fixed.urdf"), "mimic_of_fixed.urdf",
+                    {"joint 'j2'", "mimics fixed joint 'weld'"}));
+}
+
+TEST(BrokenUrdfs, MimicLimitsThatLeaveADofNoValueNameBothJoints) {
+  EXPECT_TRUE(names(refusal_of("empty_dof_range.urdf"), "empty_dof_range.urdf",
+                    {"DOF 'lead'", "'follow'", "within their limits"}));
+}
+
+TEST(BrokenUrdfs, AnElementUrdfdomRefusesIsNamedWithUrdfdomsReason) {
+  EXPECT_TRUE(names(refusal_of("revolute_without_limits.urdf"), "revolute_without_limits.urdf",
+                    {"joint 'hinge': malformed", "does not specify limits"}));
+}
+
 TEST(BrokenUrdfs, AMissingMeshNamesTheLinkAndTheMeshPath) {
   EXPECT_TRUE(names(refusal_of("missing_mesh.urdf"), "missing_mesh.urdf",
                     {"link 'palm': collision 1", "meshes/absent.obj", "cannot read mesh"}));

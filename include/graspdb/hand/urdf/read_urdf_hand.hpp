@@ -80,7 +80,8 @@ class UrdfHandBuilder {
     }
   }
 
-  // A breadth-first walk: the links of a joint's child come after its parent's.
+  // Breadth first from the root, siblings in urdfdom's order (by joint name): every link
+  // comes after its parent.
   void add_children(std::size_t parent) {
     const urdf::LinkConstSharedPtr link = model_.getLink(hand_.links[parent].name);
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
@@ -230,7 +231,9 @@ class UrdfHandBuilder {
 /// element: urdfdom's words), a joint names a missing link, a link has two parents or is
 /// cut off from the root (a kinematic loop), a joint is floating or planar, a number is not
 /// finite, a movable joint's axis is zero, a collision mesh cannot be read (naming its
-/// path), a mimic names an unknown joint or mimic chains loop, or no joint moves.
+/// path), a mimic names an unknown joint or mimic chains loop, or no joint moves. Safe to
+/// call from several threads: urdfdom reports through console_bridge's one global handler,
+/// so the parses themselves take turns.
 inline UrdfHand read_urdf_hand(const std::filesystem::path& path,
                                const UrdfReadOptions& options = {}) {
   const std::string source = path.string();

@@ -50,12 +50,45 @@ inline std::string urdf_joint_location(const UrdfJoint& joint) {
   return "joint '" + joint.name + "'";
 }
 
+/// The joint that joint `j` (movable, with a mimic) mimics; throws `Error` naming it when
+/// that joint is unknown or fixed.
+inline std::size_t urdf_mimicked_joint(const UrdfHand& hand, std::size_t j) {
+  const UrdfJoint& joint = hand.joints[j];
+  const std::optional<std::size_t> target = urdf_joint_index(hand, joint.mimic->joint);
+  if (!target) {
+    throw Error(hand.source, urdf_joint_location(joint),
+                "mimics unknown joint '" + joint.mimic->joint + "'");
+  }
+  if (!is_movable(hand.joints[*target].kind)) {
+    throw Error(hand.source, urdf_joint_location(joint),
+                "mimics fixed joint '" + joint.mimic->joint + "'");
+  }
+  return *target;
+}
+
+/// Throws `Error` naming the joint at which a chain of mimics from joint `j` meets itself.
+inline void check_urdf_mimic_chain(const UrdfHand& hand, std::size_t j) {
+  std::vector<bool> visited(hand.joints.size(), false);
+  for (std::size_t at = j; hand.joints[at].mimic;) {
+    visited[at] = true;
+    const std::size_t target = urdf_mimicked_joint(hand, at);
+    if (visited[target]) {
+      throw Error(hand.source, urdf_joint_location(hand.joints[at]),
+                  target == at
+                      ? std::string("mimics itself")
+                      : "mimic chain loops back to joint '" + hand.joints[target].name + "'");
+    }
+    at = target;
+  }
+}
+
 }  // namespace detail
 
 /// The DOFs of `hand` with every joint's coupling, mimic-of-mimic chains composed down to
 /// the independent joint at their end. Throws `Error` naming `hand.source` and the joint when
-/// a mimic names an unknown, fixed or the same joint, when a chain of mimics loops, when a
-/// fixed joint mimics, when the coupled limits leave a DOF no value, and when no joint moves.
+/// a mimic names an unknown or fixed joint, when a chain of mimics loops (a joint mimicking
+/// itself included), when a fixed joint mimics, when no joint moves, and when the coupled
+/// limits leave a DOF no value.
 inline UrdfDofs urdf_dofs(const UrdfHand& hand) {
   const std::size_t count = hand.joints.size();
   UrdfDofs dofs;
@@ -66,6 +99,7 @@ inline UrdfDofs urdf_dofs(const UrdfHand& hand) {
       throw Error(hand.source, detail::urdf_joint_location(joint),
                   "a fixed joint cannot mimic joint '" + joint.mimic->joint + "'");
     }
+    if (is_movable(joint.kind) && joint.mimic) detail::check_urdf_mimic_chain(hand, j);
     if (is_movable(joint.kind) && !joint.mimic) {
       dofs.coupling_of_joint[j] = JointCoupling{dofs.joint_of_dof.size(), 1.0, 0.0};
       dofs.joint_of_dof.push_back(j);
@@ -78,31 +112,17 @@ inline UrdfDofs urdf_dofs(const UrdfHand& hand) {
   }
   for (std::size_t j = 0; j < count; ++j) {
     if (dofs.coupling_of_joint[j] || !is_movable(hand.joints[j].kind)) continue;
-    // Follow the chain j -> mimicked -> ... to an independent joint, composing the maps.
+    // Follow the chain j -> mimicked -> ... (checked loop-free above) to an independent
+    // joint, composing the maps.
     double multiplier = 1.0;
     double offset = 0.0;
     std::size_t at = j;
-    std::vector<bool> visited(count, false);
     while (!dofs.coupling_of_joint[at]) {
-      const UrdfJoint& joint = hand.joints[at];
-      visited[at] = true;
-      const std::optional<std::size_t> target = detail::urdf_joint_index(hand, joint.mimic->joint);
-      if (!target) {
-        throw Error(hand.source, detail::urdf_joint_location(joint),
-                    "mimics unknown joint '" + joint.mimic->joint + "'");
-      }
-      if (!is_movable(hand.joints[*target].kind)) {
-        throw Error(hand.source, detail::urdf_joint_location(joint),
-                    "mimics fixed joint '" + joint.mimic->joint + "'");
-      }
-      if (visited[*target]) {
-        throw Error(hand.source, detail::urdf_joint_location(joint),
-                    "mimic chain loops back to joint '" + joint.mimic->joint + "'");
-      }
-      // value(at) = m * value(target) + o, and value(j) = multiplier * value(at) + offset.
-      offset += multiplier * joint.mimic->offset;
-      multiplier *= joint.mimic->multiplier;
-      at = *target;
+      const UrdfMimic& mimic = *hand.joints[at].mimic;
+      // value(at) = m * value(next) + o, and value(j) = multiplier * value(at) + offset.
+      offset += multiplier * mimic.offset;
+      multiplier *= mimic.multiplier;
+      at = detail::urdf_mimicked_joint(hand, at);
     }
     const JointCoupling& end = *dofs.coupling_of_joint[at];
     dofs.coupling_of_joint[j] =
@@ -110,6 +130,7 @@ inline UrdfDofs urdf_dofs(const UrdfHand& hand) {
   }
   dofs.lower.assign(dofs.size(), -std::numeric_limits<double>::infinity());
   dofs.upper.assign(dofs.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> bounded_by = dofs.joint_of_dof;  // the last joint to narrow a DOF
   for (std::size_t j = 0; j < count; ++j) {
     if (!dofs.coupling_of_joint[j]) continue;
     const JointCoupling& c = *dofs.coupling_of_joint[j];
@@ -118,14 +139,15 @@ inline UrdfDofs urdf_dofs(const UrdfHand& hand) {
     double from = (joint.lower - c.offset) / c.multiplier;
     double to = (joint.upper - c.offset) / c.multiplier;
     if (from > to) std::swap(from, to);
+    if (std::max(dofs.lower[c.dof], from) > std::min(dofs.upper[c.dof], to)) {
+      throw Error(hand.source, detail::urdf_joint_location(joint),
+                  "no value of DOF '" + hand.joints[dofs.joint_of_dof[c.dof]].name +
+                      "' keeps this joint and joint '" + hand.joints[bounded_by[c.dof]].name +
+                      "' within their limits");
+    }
+    if (from > dofs.lower[c.dof] || to < dofs.upper[c.dof]) bounded_by[c.dof] = j;
     dofs.lower[c.dof] = std::max(dofs.lower[c.dof], from);
     dofs.upper[c.dof] = std::min(dofs.upper[c.dof], to);
-  }
-  for (std::size_t d = 0; d < dofs.size(); ++d) {
-    if (dofs.lower[d] > dofs.upper[d]) {
-      throw Error(hand.source, detail::urdf_joint_location(hand.joints[dofs.joint_of_dof[d]]),
-                  "the limits of the joints that mimic it leave this DOF no value");
-    }
   }
   return dofs;
 }

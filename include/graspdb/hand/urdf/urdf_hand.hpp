@@ -101,7 +101,8 @@ struct UrdfJoint {
 };
 
 /// A whole hand in tree order: `links[0]` is the root, and `joints[i]` is the joint whose
-/// child is `links[i + 1]`, so every joint comes after the joint that moves its parent.
+/// child is `links[i + 1]`, so every joint comes after the joint that moves its parent
+/// (breadth first from the root; siblings by joint name, as urdfdom keeps them).
 struct UrdfHand {
   /// The URDF file as given to the reader: errors about this hand name it.
   std::string source;

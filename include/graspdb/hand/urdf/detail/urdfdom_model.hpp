@@ -58,9 +58,11 @@ inline Error urdfdom_parse_error(const std::string& source, const std::string& m
     return Error(source, "robot",
                  "kinematic loop: every link has a parent joint, so none is the root");
   }
-  static const std::regex element(R"((joint|link) \[([^\]]*)\])");
+  static const std::regex element(R"((joint|link)\s+\[([^\]]*)\])", std::regex::icase);
   if (std::regex_search(messages, m, element)) {
-    return Error(source, m[1].str() + " '" + m[2].str() + "'", "malformed: " + messages);
+    const bool joint = m[1].str()[0] == 'j' || m[1].str()[0] == 'J';
+    return Error(source, std::string(joint ? "joint '" : "link '") + m[2].str() + "'",
+                 "malformed: " + messages);
   }
   return Error(source, "",
                "not a URDF file: " + (messages.empty() ? "urdfdom refused it" : messages));

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="revolute_without_limits">
+  <link name="palm"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="hinge" type="revolute"><parent link="palm"/><child link="a"/><axis xyz="0 0 1"/></joint>
+  <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
