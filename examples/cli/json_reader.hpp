@@ -1,6 +1,6 @@
 #pragma once
 // A strict JSON reader for the CLI's inputs (the results `--json` writes, read back by
-// `graspdb export-grasps`): RFC 8259 objects, arrays, strings with every escape (\uXXXX and
+// `graspdb export-grasps`): RFC 8259 objects, arrays, strings with every escape (\u with four hex digits, and
 // surrogate pairs into UTF-8), numbers, true, false and null, and nothing else (no comments,
 // trailing commas, NaN or leading zeros; a key given twice in one object is refused). Numbers
 // are read by std::from_chars, so what JsonWriter writes (the shortest form that reads back)

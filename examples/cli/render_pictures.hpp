@@ -3,8 +3,6 @@
 // installed): the page written to a temporary file, opened in headless Chromium (chromium.hpp)
 // in picture mode, one PNG screenshot per row of its grasp table.
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
@@ -18,6 +16,7 @@
 #include "chromium.hpp"
 #include "grasp_result.hpp"
 #include "output_directory.hpp"
+#include "temporary_directory.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
 
@@ -51,31 +50,13 @@ inline PictureSize parse_picture_size(const std::optional<std::string>& text) {
 /// The viewer page in a temporary directory of its own, removed with it.
 class TemporaryPage {
  public:
-  explicit TemporaryPage(const std::string& html) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "graspdb-render-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) {
-      throw Error(pattern, "", "cannot create a temporary directory for the viewer page");
-    }
-    directory_ = pattern;
-    try {
-      write_file_bytes(path(), html);
-    } catch (...) {
-      remove();
-      throw;
-    }
+  explicit TemporaryPage(const std::string& html) : directory_("graspdb-render-", "the viewer page") {
+    write_file_bytes(path(), html);
   }
-  ~TemporaryPage() { remove(); }
-  TemporaryPage(const TemporaryPage&) = delete;
-  TemporaryPage& operator=(const TemporaryPage&) = delete;
-
-  std::filesystem::path path() const { return directory_ / "page.html"; }
+  std::filesystem::path path() const { return directory_.path() / "page.html"; }
 
  private:
-  void remove() noexcept {
-    std::error_code ignored;
-    std::filesystem::remove_all(directory_, ignored);
-  }
-  std::filesystem::path directory_;
+  TemporaryDirectory directory_;
 };
 
 /// The PNG pictures of the first `count` rows of the page's grasp table (fewer when it has

@@ -32,6 +32,7 @@
 #include <thread>
 #include <vector>
 
+#include "../temporary_directory.hpp"
 #include "graspdb/core/error.hpp"
 
 namespace graspdb::cli::chromium {
@@ -54,21 +55,19 @@ class BrowserProcess {
   /// Starts `executable` with `flags` and a new profile directory. Throws `Error` naming the
   /// executable when it cannot be started.
   BrowserProcess(const std::string& executable, const std::vector<std::string>& flags)
-      : executable_(executable) {
-    directory_ = make_temporary_directory();
+      : executable_(executable), directory_("graspdb-chromium-", "Chromium's profile") {
     try {
       start(flags);
     } catch (...) {
       close_fd(socket_);
-      remove_directory();
       throw;
     }
   }
 
+  /// Stops the browser; the temporary directory goes after it, with the members.
   ~BrowserProcess() {
     stop(std::chrono::milliseconds(0));
     close_fd(socket_);
-    remove_directory();
   }
 
   BrowserProcess(const BrowserProcess&) = delete;
@@ -113,7 +112,7 @@ class BrowserProcess {
   /// The last `count` lines Chromium wrote to stderr, joined by " | ", leaving out the D-Bus
   /// complaints it always makes where no session bus runs.
   std::string stderr_tail(std::size_t count = 6) const {
-    std::ifstream in(directory_ / "stderr.txt");
+    std::ifstream in(directory_.path() / "stderr.txt");
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);) {
       if (line.find("dbus") == std::string::npos && !line.empty()) lines.push_back(line);
@@ -127,19 +126,10 @@ class BrowserProcess {
   }
 
  private:
-  static std::filesystem::path make_temporary_directory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "graspdb-chromium-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) {
-      throw Error(pattern, "", std::string("cannot create Chromium's temporary directory: ") +
-                                   std::strerror(errno));
-    }
-    return pattern;
-  }
-
   void start(const std::vector<std::string>& flags) {
     std::vector<std::string> words{executable_};
     words.insert(words.end(), flags.begin(), flags.end());
-    words.push_back("--user-data-dir=" + (directory_ / "profile").string());
+    words.push_back("--user-data-dir=" + (directory_.path() / "profile").string());
     words.push_back("about:blank");
     std::vector<char*> argv;
     for (std::string& word : words) argv.push_back(word.data());
@@ -149,7 +139,7 @@ class BrowserProcess {
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) fail("cannot create a socket pair");
     socket_ = pair[0];
     Fd child_end{pair[1]};
-    Fd output{::open((directory_ / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600)};
+    Fd output{::open((directory_.path() / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600)};
     Fd null_input{::open("/dev/null", O_RDONLY | O_CLOEXEC)};
     int exec_status[2];  // the browser's errno when exec fails; closed by a successful exec
     if (output.fd < 0 || null_input.fd < 0 || ::pipe2(exec_status, O_CLOEXEC) != 0) {
@@ -246,11 +236,6 @@ class BrowserProcess {
     return true;
   }
 
-  void remove_directory() noexcept {
-    std::error_code ignored;
-    std::filesystem::remove_all(directory_, ignored);
-  }
-
   /// An fd closed at the end of its scope.
   struct Fd {
     int fd = -1;
@@ -259,7 +244,7 @@ class BrowserProcess {
   };
 
   std::string executable_;
-  std::filesystem::path directory_;
+  TemporaryDirectory directory_;
   int socket_ = -1;
   pid_t keeper_ = -1;
   int status_ = 0;

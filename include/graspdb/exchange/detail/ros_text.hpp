@@ -28,7 +28,7 @@ inline void append_ros_number(std::string& out, double value, bool json) {
   }
 }
 
-/// Appends `text` double-quoted with JSON's escapes (`\"`, `\\`, `\n`, `\uXXXX`), which YAML's
+/// Appends `text` double-quoted with JSON's escapes (`\"`, `\\`, `\n`, `\u` and four hex digits), which YAML's
 /// double-quoted scalars share.
 inline void append_quoted(std::string& out, std::string_view text) {
   out += '"';
