@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include "cli/chromium.hpp"
+#include "graspdb/exchange/detail/base64.hpp"
 #include "support/temp_dir.hpp"
 
 extern char** environ;
@@ -75,13 +77,20 @@ inline double hue_degrees(double r, double g, double b) {
   return std::fmod(sector * 60.0 + 360.0, 360.0);
 }
 
+/// `bytes` as base64, written by the library's encoder (exchange/detail/base64.hpp).
+inline std::string base64_of(std::string_view bytes) {
+  std::string out;
+  graspdb::detail::append_base64(out, std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  return out;
+}
+
 /// The share of the pixels of the PNG `png` whose hue is within `tolerance` degrees of `hue`
 /// (pixels that are nearly grey or nearly black, with no clear hue, never count). The page
 /// decodes it: the PNG becomes an image from a `data:` URL, drawn into a canvas, counted.
 inline double pixel_share(cli::ChromiumPage& page, const std::string& png, double hue, double tolerance) {
   const std::string script = R"JS((async () => {
   const image = new Image();
-  image.src = 'data:image/png;base64,)JS" + cli::chromium::encode_base64(png) + R"JS(';
+  image.src = 'data:image/png;base64,)JS" + test::base64_of(png) + R"JS(';
   await image.decode();
   const canvas = document.createElement('canvas');
   canvas.width = image.width;

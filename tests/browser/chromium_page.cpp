@@ -251,10 +251,10 @@ TEST_F(ChromiumPageTest, OpensAPageWhosePathNeedsEncoding) {
 TEST(Base64, DecodesWhatItEncodes) {
   for (const std::string& bytes : {std::string(), std::string("f"), std::string("fo"), std::string("foo"),
                                   std::string("foob"), std::string("\0\xff\x80 binary", 10)}) {
-    EXPECT_EQ(cli::chromium::decode_base64(cli::chromium::encode_base64(bytes), "test"), bytes);
+    EXPECT_EQ(cli::chromium::decode_base64(test::base64_of(bytes), "test"), bytes);
   }
-  EXPECT_EQ(cli::chromium::encode_base64("foobar"), "Zm9vYmFy");
-  EXPECT_EQ(cli::chromium::encode_base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(test::base64_of("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(test::base64_of("fooba"), "Zm9vYmE=");
   EXPECT_EQ(cli::chromium::decode_base64("Zm8=", "test"), "fo");
 }
 

@@ -1,9 +1,8 @@
 #pragma once
-// Base64 (RFC 4648, the standard alphabet with '=' padding): the DevTools protocol sends
-// binary data, such as a screenshot's PNG bytes, as base64 text, and a page reads bytes handed
-// to it as a base64 `data:` URL.
+// Base64 decoding (RFC 4648, the standard alphabet with '=' padding): the DevTools protocol
+// sends binary data, such as a screenshot's PNG bytes, as base64 text. (The library writes
+// base64 for the viewer pages: exchange/detail/base64.hpp.)
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,25 +11,6 @@
 #include "graspdb/core/error.hpp"
 
 namespace graspdb::cli::chromium {
-
-/// The base64 text of `bytes`, padded with '=' to a multiple of four characters.
-inline std::string encode_base64(std::string_view bytes) {
-  constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string text;
-  text.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t at = 0; at < bytes.size(); at += 3) {
-    const std::size_t count = std::min<std::size_t>(3, bytes.size() - at);
-    std::uint32_t group = 0;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto byte = i < count ? static_cast<unsigned char>(bytes[at + i]) : 0u;
-      group = group << 8 | byte;
-    }
-    for (std::size_t i = 0; i < 4; ++i) {
-      text += i <= count ? alphabet[group >> (18 - 6 * i) & 0x3F] : '=';
-    }
-  }
-  return text;
-}
 
 /// The bytes that the base64 text `text` encodes; `what` names the text in errors. Refuses
 /// anything but the standard alphabet in groups of four, with at most two '=' at the end.
