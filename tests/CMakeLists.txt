@@ -55,8 +55,12 @@ foreach(module IN LISTS GRASPDB_TEST_MODULES)
   endif()
 endforeach()
 
+# The URDF tests read the generated hands (the shipped ones, compiled once in
+# graspdb_shipped_hands) and a test gripper generated here, against their URDFs.
 if(TARGET test_urdf)
-  target_link_libraries(test_urdf PRIVATE graspdb::urdf)
+  target_link_libraries(test_urdf PRIVATE graspdb::urdf graspdb_shipped_hands)
+  graspdb_add_hand(test_urdf test-gripper URDF ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/generator/gripper.urdf
+                   CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/generator/gripper.json)
 endif()
 
 # The custom-hand test includes the example's hand header (examples/custom_hand/).
@@ -94,6 +98,7 @@ add_test(NAME downstream.find_package
            -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-work
            -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+           -DDOWNSTREAM_CLI=$<BOOL:$<TARGET_EXISTS:graspdb_hand_policy>>
            -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream.find_package PROPERTIES LABELS downstream)
 

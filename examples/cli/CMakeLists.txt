@@ -1,13 +1,21 @@
-file(GLOB GRASPDB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-graspdb_add_executable(graspdb_cli ${GRASPDB_CLI_SOURCES})
-# One translation unit (a unity build): the subcommands share most of the toolkit's inline
-# code, which a header-only library would otherwise compile again for every source file.
-set_target_properties(graspdb_cli PROPERTIES OUTPUT_NAME graspdb UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-target_compile_definitions(graspdb_cli PRIVATE
-  GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
-  GRASPDB_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspdb/data")
+set(GRASPDB_CLI_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(GRASPDB_CLI_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(GRASPDB_DATA_DIR ${CMAKE_INSTALL_FULL_DATADIR}/graspdb/data)
+set(GRASPDB_SOURCE_DATA_DIR ${PROJECT_SOURCE_DIR}/examples/data)
+# The shipped CLI knows the shipped hands (top-level CMakeLists.txt) when urdfdom is there.
+if(TARGET graspdb_shipped_hands)
+  graspdb_add_cli(graspdb_cli HANDS ${GRASPDB_SHIPPED_HANDS} PRECOMPILED graspdb_shipped_hands)
+else()
+  graspdb_add_cli(graspdb_cli)
+endif()
+set_target_properties(graspdb_cli PROPERTIES OUTPUT_NAME graspdb)
+graspdb_set_warnings(graspdb_cli)
+graspdb_set_sanitizers(graspdb_cli)
 install(TARGETS graspdb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspdb/data)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${GRASPDB_CLI_INSTALL_DIR}
+        FILES_MATCHING PATTERN "*.cpp" PATTERN "*.hpp" PATTERN "THREE-LICENSE"
+        PATTERN "tools" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 
 # The viewer page (`graspdb view`, `render`) carries three.js: Debian's libjs-three, revision
 # r111 (examples/cli/viewer/THREE-LICENSE), put into the CLI when it is built.
@@ -43,4 +51,4 @@ add_custom_command(OUTPUT ${viewer_assets}
   COMMENT "Embedding the viewer page's scripts")
 add_custom_target(graspdb_viewer_assets DEPENDS ${viewer_assets})
 add_dependencies(graspdb_cli graspdb_viewer_assets)
-target_include_directories(graspdb_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+install(FILES ${viewer_assets} DESTINATION ${GRASPDB_CLI_INSTALL_DIR}/generated)

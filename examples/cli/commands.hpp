@@ -28,5 +28,6 @@ int run_experiment(const Words& words);
 int run_export_grasps(const Words& words);
 int run_view(const Words& words);
 int run_render(const Words& words);
+int run_hand_policy(const Words& words);
 
 }  // namespace graspdb::cli

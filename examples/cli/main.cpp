@@ -53,6 +53,14 @@ constexpr Subcommand subcommands[] = {
      "The DOFs, joint values, link poses (palm frame) and fingertip positions of hand H at an "
      "eigengrasp amplitude vector (default: the eigengrasp origin).",
      graspdb::cli::run_hand},
+    {"hand-policy",
+     "hand-policy HAND.urdf --name NAME [--config HAND.json] [--package NAME=DIR,...] "
+     "--out HEADER.hpp [--depfile FILE]",
+     "Writes the C++ header of a hand policy for the URDF hand (struct named after NAME, e.g. "
+     "franka-hand -> FrankaHand): its DOFs, joints, links and shapes as constexpr tables, with "
+     "what the URDF leaves open (palm, approach, friction, contact links, eigengrasps, closing "
+     "directions) from HAND.json or derived from the geometry. CMake's graspdb_add_hand runs it.",
+     graspdb::cli::run_hand_policy},
     {"grasp",
      "grasp MESH --hand H --pose x,y,z,qw,qx,qy,qz [--eigen a1,a2] [--approach D] [--scale S] "
      "[--any-size] [--json]",

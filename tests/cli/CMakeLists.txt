@@ -33,7 +33,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/plan.cmake)
 # Every subcommand takes -h / --help: its usage line and what it does on stdout, exit 0, the
 # same usage line a usage error prints (exit 2); `graspdb --help` and `graspdb help` list them.
 foreach(subcommand demo massprops quality hand grasp eigengrasp generate descriptor stats export
-                   import merge build plan experiment export-grasps view render)
+                   import merge build plan experiment export-grasps view render hand-policy)
   graspdb_cli_test(help_${subcommand} 0 ARGS ${subcommand} --help
     STDOUT "^usage: graspdb ${subcommand} [^\n]+\n\n[A-Z][^\n]+")
 endforeach()
@@ -316,3 +316,50 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/store_faults.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/hostile_meshes.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/export_grasps.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/view.cmake)
+
+# graspdb hand-policy: the header of a URDF hand (hand_policy.cmake), and its refusals.
+if(TARGET graspdb_hand_policy)
+  set(hands ${data}/hands)
+  set(generated ${PROJECT_BINARY_DIR}/graspdb_hands/graspdb_shipped_hand_policies/graspdb/hands)
+  foreach(pair "franka-hand=franka-hand/franka_hand.urdf" "barrett-urdf=barrett-bh8-280/bhand_model.urdf")
+    string(REPLACE "=" ";" pair ${pair})
+    list(GET pair 0 name)
+    list(GET pair 1 urdf)
+    add_test(NAME cli.hand_policy_${name}
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:graspdb_cli> -DURDF=${hands}/${urdf} -DNAME=${name}
+                     -DBUILT=${generated}/${name}.hpp -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hand_policy_${name}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/hand_policy.cmake)
+    set_tests_properties(cli.hand_policy_${name} PROPERTIES LABELS cli)
+  endforeach()
+  set(urdf_data ${PROJECT_SOURCE_DIR}/tests/data/urdf)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/hand_policy_refused/hand.hpp)
+  graspdb_cli_test(hand_policy_needs_a_name 2 ARGS hand-policy ${hands}/franka-hand/franka_hand.urdf --out ${out}
+    STDERR "--name NAME is required")
+  graspdb_cli_test(hand_policy_bad_name 2 ARGS hand-policy ${hands}/franka-hand/franka_hand.urdf --name Franka_Hand --out ${out}
+    STDERR "--name 'Franka_Hand': must be lowercase")
+  graspdb_cli_test(hand_policy_builtin_name 2 ARGS hand-policy ${hands}/franka-hand/franka_hand.urdf --name human --out ${out}
+    STDERR "'human' is a built-in hand's name")
+  # Bad input: exit 1 naming the file and the element, and no header (nor a partial one) left.
+  function(graspdb_hand_policy_refused name expected_stderr)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/hand_policy_refused/${name}.hpp)
+    string(REPLACE ";" "|" command "$<TARGET_FILE:graspdb_cli>;hand-policy;${ARGN};--name;refused;--out;${out}")
+    add_test(NAME cli.hand_policy_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DOUT=${out} "-DEXPECT_STDERR=${expected_stderr}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/export_leaves_nothing.cmake)
+    set_tests_properties(cli.hand_policy_${name} PROPERTIES LABELS cli)
+  endfunction()
+  set(gripper ${urdf_data}/generator/gripper.urdf)
+  graspdb_hand_policy_refused(missing_urdf "absent.urdf" ${urdf_data}/absent.urdf)
+  graspdb_hand_policy_refused(branching_finger "branching.urdf: link 'proximal': carries more than one movable joint"
+    ${urdf_data}/generator/branching.urdf)
+  graspdb_hand_policy_refused(floating_joint "floating_joint.urdf: joint '" ${urdf_data}/floating_joint.urdf)
+  graspdb_hand_policy_refused(unknown_palm "gripper.urdf: palm link 'wrist': no such link"
+    ${gripper} --config ${urdf_data}/generator/unknown_palm.json)
+  graspdb_hand_policy_refused(config_unknown_key "unknown_key.json: line 3, column [0-9]+: frictoin: unknown key"
+    ${gripper} --config ${urdf_data}/generator/unknown_key.json)
+  graspdb_hand_policy_refused(config_unknown_dof "config: closing 'right_slide': no DOF of that name"
+    ${gripper} --config ${urdf_data}/generator/unknown_dof.json)
+  graspdb_hand_policy_refused(config_eigengrasp_size "config: eigengrasp 0: has 1 values for 2 DOFs"
+    ${gripper} --config ${urdf_data}/generator/short_eigengrasp.json)
+  graspdb_hand_policy_refused(missing_config "absent.json: cannot open" ${gripper} --config ${urdf_data}/absent.json)
+endif()

@@ -15,6 +15,41 @@ function(run)
 endfunction()
 run(${CMAKE_COMMAND} --install ${GRASPDB_BUILD_DIR} --prefix ${prefix})
 run(${CMAKE_COMMAND} -S ${DOWNSTREAM_SOURCE_DIR} -B ${WORK_DIR}/build
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
+    -DDOWNSTREAM_CLI=${DOWNSTREAM_CLI})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
 run(${WORK_DIR}/build/${APP})
+if(NOT DOWNSTREAM_CLI)
+  return()
+endif()
+
+# The user's CLI, with the user's hand generated from its URDF: it knows the hand by name,
+# plans grasps with it, stores them in a database and reports them.
+set(cli ${WORK_DIR}/build/downstream_graspdb)
+set(work ${WORK_DIR}/run)
+file(MAKE_DIRECTORY ${work})
+# expect_output(<text> <command>...): runs the command, which must succeed and print <text>.
+function(expect_output text)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${work} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  string(FIND "${out}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${ARGN}: expected '${text}' in its output:\n${out}")
+  endif()
+  message(STATUS "${ARGN}: ${text}")
+endfunction()
+expect_output("\"hand\":\"two-finger\"" ${cli} hand two-finger --json)
+expect_output("\"dof\":1" ${cli} hand two-finger --json)
+expect_output("models" ${cli} generate --out models --count 3 --seed 7)
+file(GLOB meshes ${work}/models/*.off)
+list(SORT meshes)
+list(GET meshes 0 first_model)
+expect_output("two-finger" ${cli} build --models models --db grasps.sqlite --hands two-finger
+              --scales 1 --grasps 3 --time-limit 20 --threads 2 --seed 7)
+expect_output("two-finger" ${cli} stats --db grasps.sqlite)
+expect_output("\"hand\":\"two-finger\"" ${cli} plan ${first_model} --db grasps.sqlite
+              --hand two-finger --k 2 --seed 7 --json)
+expect_output("\"hand\":\"two-finger\"" ${cli} eigengrasp ${first_model} --hand two-finger
+              --grasps 2 --time-limit 20 --seed 7 --json)

@@ -10,6 +10,7 @@
 /// about the fixed x axis first, then the fixed y, then the fixed z.
 
 #include <array>
+#include <cmath>
 
 #include <Eigen/Geometry>
 
@@ -53,6 +54,22 @@ inline Pose origin_pose(const Origin& origin) noexcept {
   pose.linear() = rpy_rotation(origin.rpy);
   pose.translation() = to_vec3(origin.xyz);
   return pose;
+}
+
+/// The URDF origin of `pose`: its translation and its rotation as roll, pitch, yaw (the
+/// inverse of `origin_pose`; at pitch +-pi/2, where roll and yaw turn about one axis, yaw 0).
+inline Origin origin_of(const Pose& pose) noexcept {
+  const Mat3& r = pose.linear();
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  double roll = 0.0, yaw = 0.0;
+  if (std::hypot(r(0, 0), r(1, 0)) > 1e-12) {
+    roll = std::atan2(r(2, 1), r(2, 2));
+    yaw = std::atan2(r(1, 0), r(0, 0));
+  } else {
+    roll = std::atan2(-r(1, 2), r(1, 1));
+  }
+  const Vec3 t = pose.translation();
+  return {{t.x(), t.y(), t.z()}, {roll, pitch, yaw}};
 }
 
 /// The pose at `xyz` (m) turned by `rotation`: a shape offset written as an axis and angle.

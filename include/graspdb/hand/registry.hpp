@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// The runtime names of the hands (command line, database rows) mapped to their compile-time
-/// instantiations, in one place: `barrett-metal`, `barrett-rubber`, `human` (and
-/// `human-cgdb`, the human hand with the CGDB's eigengrasp set). `with_hand(name, f)` calls
+/// instantiations, in one place: the built-in `barrett-metal`, `barrett-rubber`, `human` (and
+/// `human-cgdb`, the human hand with the CGDB's eigengrasp set), then a program's own hands. `with_hand(name, f)` calls
 /// `f(hand)` with the shared, immutable `Hand<H>` of that name, so code written once as a
 /// generic lambda runs for any hand.
 
@@ -19,10 +19,26 @@
 
 namespace graspdb {
 
-/// The registered hand policies, in registry order: the one list of them. `X(H)` is applied
-/// to each policy type `H`; with_hand(), hand_names and the precompiled hands
-/// (<graspdb/precompiled_hands.hpp>, CMake's graspdb_add_precompiled_hands) all expand it.
-#define GRASPDB_REGISTERED_HANDS(X) X(Barrett<Metal>) X(Barrett<Rubber>) X(Human) X(HumanCgdb)
+/// The hand policies graspdb defines, in registry order. `X(H)` is applied to each policy
+/// type `H`.
+#define GRASPDB_BUILTIN_HANDS(X) X(Barrett<Metal>) X(Barrett<Rubber>) X(Human) X(HumanCgdb)
+
+// A program's own hands (generated from URDF files by CMake's graspdb_add_hand, or written by
+// hand) join the registry through a header that defines GRASPDB_USER_HANDS(X) as their list,
+// `X(MyHand) X(OtherHand)`, named by the macro GRASPDB_USER_HANDS_HEADER. CMake's
+// graspdb_add_cli and graspdb_add_precompiled_hands(... HANDS ...) write that header and define
+// the macro for every file of the program: all of them must see the same list.
+#ifdef GRASPDB_USER_HANDS_HEADER
+#include GRASPDB_USER_HANDS_HEADER
+#endif
+#ifndef GRASPDB_USER_HANDS
+#define GRASPDB_USER_HANDS(X)
+#endif
+
+/// The registered hand policies, in registry order: the built-in hands, then the program's
+/// own. with_hand(), hand_names and the precompiled hands (<graspdb/precompiled_hands.hpp>,
+/// CMake's graspdb_add_precompiled_hands) all expand it.
+#define GRASPDB_REGISTERED_HANDS(X) GRASPDB_BUILTIN_HANDS(X) GRASPDB_USER_HANDS(X)
 
 namespace detail {
 template <HandModel... H>
@@ -55,6 +71,11 @@ using RegisteredHands =
 /// The known hand names, in registry order.
 inline constexpr std::array<std::string_view, RegisteredHands::size> hand_names =
     RegisteredHands::names;
+
+#define GRASPDB_DETAIL_NAME_ITEM(H) H::name,
+/// The built-in hands' names: a program's own hands may take any other name.
+inline constexpr std::string_view builtin_hand_names[] = {GRASPDB_BUILTIN_HANDS(GRASPDB_DETAIL_NAME_ITEM)};
+#undef GRASPDB_DETAIL_NAME_ITEM
 
 /// The one `Hand<H>` of each policy, built on first use (thread-safe) and shared.
 template <HandModel H>

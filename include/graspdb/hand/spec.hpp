@@ -90,14 +90,16 @@ struct JointLimits {
 };
 
 /// A URDF `revolute` (or `continuous`, with wide limits) joint `name` on `chain`, following
-/// `dof` as `ratio * q`: placed by `origin`, turning about `axis` (joint frame).
+/// `dof` as `ratio * q`: placed by `origin`, turning by `ratio * q + offset` about `axis`
+/// (joint frame), as a URDF `<mimic multiplier="ratio" offset="offset">` does.
 constexpr JointSpec revolute_joint(std::string_view name, int chain, int dof, Origin origin,
                                    std::array<double, 3> axis, JointLimits limits,
-                                   double ratio = 1.0) noexcept {
+                                   double ratio = 1.0, double offset = 0.0) noexcept {
   JointSpec j;
   j.chain = chain;
   j.dof = dof;
   j.ratio = ratio;
+  j.offset = offset;
   j.lower = limits.lower;
   j.upper = limits.upper;
   j.kind = JointKind::revolute;
@@ -107,7 +109,8 @@ constexpr JointSpec revolute_joint(std::string_view name, int chain, int dof, Or
   return j;
 }
 
-/// A URDF `prismatic` joint: as `revolute_joint`, sliding along `axis` (limits in m).
+/// A URDF `prismatic` joint: as `revolute_joint`, sliding by `ratio * q` along `axis` (limits
+/// in m; a mimic's offset slide belongs in `origin`).
 constexpr JointSpec prismatic_joint(std::string_view name, int chain, int dof, Origin origin,
                                     std::array<double, 3> axis, JointLimits limits,
                                     double ratio = 1.0) noexcept {
@@ -181,6 +184,9 @@ struct LinkSpec {
   /// tests only the links that can fold onto it, as the fingertips do. Links of one chain
   /// are never tested against each other; links of different chains always are.
   bool collides_with_palm = false;
+  /// Whether its contacts with the object count in a grasp (its wrenches, its contact list).
+  /// A link that does not still collides: it stops the hand, but holds nothing.
+  bool counts_in_grasp = true;
 };
 
 /// The rotation matrix of a row-major `ChainSpec::rotation`.

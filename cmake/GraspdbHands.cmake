@@ -1,0 +1,145 @@
+# A program's own hands, from URDF files, and a graspdb CLI that knows them.
+#
+# graspdb_add_hand(<target> <name> URDF <file> [CONFIG <file>] [PACKAGES <pkg>=<dir>...])
+#   Generates, at build time, the hand policy header <graspdb/hands/<name>.hpp> (struct named
+#   after <name>: franka-hand -> FrankaHand) from the URDF with `graspdb-hand-policy`, into an
+#   include folder of <target> (created as an INTERFACE library when it is no target yet). It
+#   is regenerated when the URDF, a collision mesh it names or the config changes. <name> is the
+#   hand's name on the command line and in databases.
+#
+# graspdb_add_cli(<target> [HANDS <name>...] [PRECOMPILED <library>])
+#   A `graspdb` executable (every subcommand of the shipped one) whose hand registry holds the
+#   built-in hands and the named hands of graspdb_add_hand: `<target> plan MESH --hand <name>`.
+#   The hands' algorithms compile once, in <target>_hands (graspdb_add_precompiled_hands), or
+#   in PRECOMPILED, a library graspdb_add_precompiled_hands made with the same HANDS.
+#
+# GRASPDB_HAND_POLICY_COMMAND: the generator (a target name or a path); GRASPDB_CLI_SOURCE_DIR
+# and GRASPDB_CLI_GENERATED_DIR: the CLI's sources and its generated viewer scripts;
+# GRASPDB_DATA_DIR: the installed bundled data, and GRASPDB_SOURCE_DATA_DIR the source tree's
+# (`graspdb demo`'s default when it exists). The package config sets them for an installed
+# graspdb, the project for its own build.
+
+function(graspdb_add_hand target name)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "URDF;CONFIG" "PACKAGES")
+  if(NOT arg_URDF)
+    message(FATAL_ERROR "graspdb_add_hand(${target} ${name}): URDF <file> is required")
+  endif()
+  if(NOT name MATCHES "^[a-z]([a-z0-9]|-[a-z0-9])*$")
+    message(FATAL_ERROR "graspdb_add_hand: hand name '${name}' must be lowercase letters, digits and single '-', starting with a letter")
+  endif()
+  get_property(known GLOBAL PROPERTY GRASPDB_GENERATED_HANDS)
+  if(name IN_LIST known)
+    message(FATAL_ERROR "graspdb_add_hand: hand '${name}' is generated twice")
+  endif()
+  if(NOT GRASPDB_HAND_POLICY_COMMAND)
+    message(FATAL_ERROR "graspdb_add_hand: graspdb was built without urdfdom (Debian's liburdfdom-dev), so it has no hand-policy generator")
+  endif()
+  get_filename_component(urdf ${arg_URDF} ABSOLUTE)
+  set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/graspdb_hands/${target})
+  set(header ${include_dir}/graspdb/hands/${name}.hpp)
+  set(depfile ${include_dir}/graspdb/hands/${name}.d)
+  set(command ${GRASPDB_HAND_POLICY_COMMAND} ${urdf} --name ${name} --out ${header} --depfile ${depfile})
+  set(depends ${urdf})
+  if(arg_CONFIG)
+    get_filename_component(config ${arg_CONFIG} ABSOLUTE)
+    list(APPEND command --config ${config})
+    list(APPEND depends ${config})
+  endif()
+  if(arg_PACKAGES)
+    list(JOIN arg_PACKAGES "," packages)
+    list(APPEND command --package ${packages})
+  endif()
+  if(TARGET ${GRASPDB_HAND_POLICY_COMMAND})
+    list(APPEND depends ${GRASPDB_HAND_POLICY_COMMAND})
+  endif()
+  add_custom_command(OUTPUT ${header} COMMAND ${command} DEPENDS ${depends} DEPFILE ${depfile}
+                     COMMENT "Generating hand policy ${name} from ${arg_URDF}" VERBATIM)
+  set(generate graspdb_generate_hand_${name})
+  add_custom_target(${generate} DEPENDS ${header})
+  if(NOT TARGET ${target})
+    add_library(${target} INTERFACE)
+    target_link_libraries(${target} INTERFACE graspdb::graspdb)
+  endif()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${include_dir})
+  else()
+    target_include_directories(${target} PRIVATE ${include_dir})
+  endif()
+  add_dependencies(${target} ${generate})
+  # The type name is the generator's (hand_policy_type_name): each '-'-separated word capitalised.
+  string(REPLACE "-" ";" words "${name}")
+  set(type_name "")
+  foreach(word IN LISTS words)
+    string(SUBSTRING ${word} 0 1 first)
+    string(SUBSTRING ${word} 1 -1 rest)
+    string(TOUPPER ${first} first)
+    set(type_name "${type_name}${first}${rest}")
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY GRASPDB_GENERATED_HANDS ${name})
+  set_property(GLOBAL PROPERTY GRASPDB_HAND_${name}_INCLUDE_DIR ${include_dir})
+  set_property(GLOBAL PROPERTY GRASPDB_HAND_${name}_TYPE ${type_name})
+  set_property(GLOBAL PROPERTY GRASPDB_HAND_${name}_TARGET ${generate})
+endfunction()
+
+# graspdb_detail_user_hands(<name> <out-header-variable> <hand>...): writes the registry header
+# of the hands (GRASPDB_USER_HANDS, <graspdb/hand/registry.hpp>) and gives <name> the include
+# folders, the generation dependencies and the definition that make every file of it see them.
+function(graspdb_detail_user_hands name)
+  set(includes "")
+  set(list "")
+  foreach(hand IN LISTS ARGN)
+    get_property(type GLOBAL PROPERTY GRASPDB_HAND_${hand}_TYPE)
+    if(NOT type)
+      message(FATAL_ERROR "${name}: hand '${hand}' is not generated by graspdb_add_hand")
+    endif()
+    get_property(dir GLOBAL PROPERTY GRASPDB_HAND_${hand}_INCLUDE_DIR)
+    get_property(generate GLOBAL PROPERTY GRASPDB_HAND_${hand}_TARGET)
+    target_include_directories(${name} PUBLIC ${dir})
+    add_dependencies(${name} ${generate})
+    string(APPEND includes "#include <graspdb/hands/${hand}.hpp>\n")
+    string(APPEND list " X(${type})")
+  endforeach()
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/${name}/graspdb_user_hands.hpp)
+  file(CONFIGURE OUTPUT ${header} CONTENT
+"#pragma once\n// The hands of ${name} beyond the built-in ones (CMake's graspdb_add_cli / graspdb_add_precompiled_hands).\n${includes}\n#define GRASPDB_USER_HANDS(X)${list}\n")
+  target_compile_definitions(${name} PUBLIC GRASPDB_USER_HANDS_HEADER="${header}")
+endfunction()
+
+function(graspdb_add_cli target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PRECOMPILED" "HANDS")
+  if(NOT GRASPDB_CLI_SOURCE_DIR OR NOT EXISTS ${GRASPDB_CLI_SOURCE_DIR}/main.cpp)
+    message(FATAL_ERROR "graspdb_add_cli: the CLI's sources are not at '${GRASPDB_CLI_SOURCE_DIR}'")
+  endif()
+  if(arg_PRECOMPILED)
+    set(hands ${arg_PRECOMPILED})
+  elseif(arg_HANDS AND TARGET graspdb_precompiled_hands)
+    # graspdb's own build: its built-in hands are compiled once for all its programs.
+    graspdb_add_precompiled_hands(${target}_hands HANDS ${arg_HANDS} BUILTIN graspdb_precompiled_hands)
+    set(hands ${target}_hands)
+  elseif(TARGET graspdb_precompiled_hands)
+    set(hands graspdb_precompiled_hands)
+  else()
+    graspdb_add_precompiled_hands(${target}_hands HANDS ${arg_HANDS})
+    set(hands ${target}_hands)
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${GRASPDB_CLI_SOURCE_DIR}/*.cpp)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE graspdb::graspdb ${hands})
+  if(NOT GRASPDB_SOURCE_DATA_DIR)
+    set(GRASPDB_SOURCE_DATA_DIR ${GRASPDB_DATA_DIR})
+  endif()
+  target_compile_definitions(${target} PRIVATE GRASPDB_EXAMPLES_DATA_DIR="${GRASPDB_SOURCE_DATA_DIR}"
+                                               GRASPDB_INSTALLED_DATA_DIR="${GRASPDB_DATA_DIR}")
+  # One translation unit (a unity build): the subcommands share most of the toolkit's inline
+  # code, which a header-only library would otherwise compile again for every source file.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  target_include_directories(${target} PRIVATE ${GRASPDB_CLI_GENERATED_DIR})
+  if(TARGET graspdb_viewer_assets)
+    add_dependencies(${target} graspdb_viewer_assets)
+  endif()
+  if(TARGET graspdb::urdf)
+    target_link_libraries(${target} PRIVATE graspdb::urdf)
+    target_compile_definitions(${target} PRIVATE GRASPDB_CLI_HAS_URDFDOM=1)
+  endif()
+endfunction()
