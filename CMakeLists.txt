@@ -104,7 +104,8 @@ if(TARGET graspdb::urdf AND (GRASPDB_BUILD_TESTS OR GRASPDB_BUILD_EXAMPLES OR GR
                    CONFIG ${hands_dir}/allegro-right/allegro.json)
   graspdb_add_hand(graspdb_shipped_hand_policies leap URDF ${hands_dir}/leap-right/leap_hand_right.urdf
                    CONFIG ${hands_dir}/leap-right/leap.json)
-  graspdb_add_hand(graspdb_shipped_hand_policies barrett-urdf URDF ${hands_dir}/barrett-bh8-280/bhand_model.urdf)
+  graspdb_add_hand(graspdb_shipped_hand_policies barrett-urdf URDF ${hands_dir}/barrett-bh8-280/bhand_model.urdf
+                   CONFIG ${hands_dir}/barrett-bh8-280/barrett-urdf.json)
   set(GRASPDB_SHIPPED_HANDS franka-hand allegro leap barrett-urdf)
   graspdb_add_precompiled_hands(graspdb_shipped_hands HANDS ${GRASPDB_SHIPPED_HANDS}
                                 BUILTIN graspdb_precompiled_hands)

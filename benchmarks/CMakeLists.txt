@@ -30,3 +30,10 @@ foreach(stem eigengrasp database_planner database)
     GRASPDB_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
     GRASPDB_RESULTS_DIR="${GRASPDB_BENCHMARK_RESULTS_DIR}")
 endforeach()
+
+# The hand kernels and the eigengrasp pipeline run on the shipped URDF hands too
+# (`--hands franka-hand,allegro`), compiled once in graspdb_shipped_hands.
+if(TARGET graspdb_shipped_hands)
+  target_link_libraries(bench_hand PRIVATE graspdb_shipped_hands)
+  target_link_libraries(pipeline_eigengrasp PRIVATE graspdb_shipped_hands)
+endif()

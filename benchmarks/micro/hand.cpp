@@ -1,4 +1,5 @@
-// Hand kernels for every hand on tori of about 1k, 10k and 50k triangles (8 cm across):
+// Hand kernels for every hand (the Barrett, the human hand with GRASPDB_BENCH_HUMAN, and every
+// shipped hand generated from its URDF) on tori of about 1k, 10k and 50k triangles (8 cm across):
 // forward kinematics, a full-hand collision check (clear of the object, and touching it),
 // approach until contact, autograsp, and whole grasp evaluations (approach + autograsp +
 // epsilon). Each call takes the next of 64 seeded placements around the object, so no call
@@ -188,6 +189,11 @@ GRASPDB_HAND_BENCHMARKS(Barrett<Rubber>);
 #ifdef GRASPDB_BENCH_HUMAN
 GRASPDB_HAND_BENCHMARKS(Human);
 #endif
+// The hands generated from URDF files that ship (franka-hand, allegro, leap, barrett-urdf),
+// when the build has them (urdfdom): the registry's hands beyond the built-in ones.
+#define GRASPDB_GENERATED_HAND_BENCHMARKS(H) GRASPDB_HAND_BENCHMARKS(H);
+GRASPDB_USER_HANDS(GRASPDB_GENERATED_HAND_BENCHMARKS)
+#undef GRASPDB_GENERATED_HAND_BENCHMARKS
 
 }  // namespace
 BENCHMARK_MAIN();

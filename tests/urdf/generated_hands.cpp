@@ -22,6 +22,7 @@
 #include "graspdb/contact/soft_finger.hpp"
 #include "graspdb/core/random.hpp"
 #include "graspdb/hand/hand.hpp"
+#include "graspdb/hand/urdf/hand_policy_source.hpp"
 #include "graspdb/hand/urdf/read_urdf_hand.hpp"
 #include "graspdb/hand/urdf/urdf_hand_layout.hpp"
 #include "graspdb/hand/urdf/urdf_kinematics.hpp"
@@ -157,15 +158,26 @@ TEST(GeneratedFrankaHand, ClosesItsFingersTowardEachOther) {
   EXPECT_EQ(hand.joint(1).ratio, 1.0);
 }
 
-TEST(GeneratedBarrettUrdf, SpreadsStayPutAndFingersClose) {
+TEST(GeneratedBarrettUrdf, ClosesAtTheRealHandsCouplingRates) {
+  // barrett-urdf.json: spreads held, each distal joint closing at a third of its proximal's
+  // rate (GraspIt!'s distal = q / 3 + 40 deg), toward the URDF's negative flexion limits.
   const Hand<BarrettUrdf> hand;
   for (int d = 0; d < Hand<BarrettUrdf>::dof; ++d) {
     const std::string_view name = hand.dof_spec(d).name;
-    if (name.find("prox") != std::string_view::npos) {
-      EXPECT_EQ(hand.velocity()[d], 0.0) << name;
-    } else {
-      EXPECT_EQ(hand.velocity()[d], -1.0) << name;  // the URDF's flexions are negative
-    }
+    const double expected = name.find("prox") != std::string_view::npos  ? 0.0
+                            : name.find("med") != std::string_view::npos ? -1.0
+                                                                         : -1.0 / 3.0;
+    EXPECT_NEAR(hand.velocity()[d], expected, 1e-15) << name;
+  }
+}
+
+TEST(GeneratedBarrettUrdf, TheDefaultClosingHoldsTheSpreadsAndClosesTheFingers) {
+  // Without the config: the derived directions agree with the URDF's signs.
+  const UrdfHand urdf = read_urdf_hand(Source<BarrettUrdf>::path());
+  const std::string source = hand_policy_source(urdf, {}, {"barrett-urdf", {}});
+  for (const char* row : {"{\"finger_1_prox_joint\", -3.14, 0.0, 0.0,", "{\"finger_2_prox_joint\", 0.0, 3.14, 0.0,",
+                          "{\"finger_3_med_joint\", -2.44, 0.0, -1.0,", "{\"finger_3_dist_joint\", -0.785, 0.0, -1.0,"}) {
+    EXPECT_NE(source.find(row), std::string::npos) << row;
   }
 }
 

@@ -17,12 +17,6 @@
 #include "graspdb/hand/hand.hpp"
 #include "graspdb/hand/human.hpp"
 
-namespace graspdb {
-
-/// The hand policies graspdb defines, in registry order. `X(H)` is applied to each policy
-/// type `H`.
-#define GRASPDB_BUILTIN_HANDS(X) X(Barrett<Metal>) X(Barrett<Rubber>) X(Human) X(HumanCgdb)
-
 // A program's own hands (generated from URDF files by CMake's graspdb_add_hand, or written by
 // hand) join the registry through a header that defines GRASPDB_USER_HANDS(X) as their list,
 // `X(MyHand) X(OtherHand)`, named by the macro GRASPDB_USER_HANDS_HEADER. CMake's
@@ -34,6 +28,12 @@ namespace graspdb {
 #ifndef GRASPDB_USER_HANDS
 #define GRASPDB_USER_HANDS(X)
 #endif
+
+namespace graspdb {
+
+/// The hand policies graspdb defines, in registry order. `X(H)` is applied to each policy
+/// type `H`.
+#define GRASPDB_BUILTIN_HANDS(X) X(Barrett<Metal>) X(Barrett<Rubber>) X(Human) X(HumanCgdb)
 
 /// The registered hand policies, in registry order: the built-in hands, then the program's
 /// own. with_hand(), hand_names and the precompiled hands (<graspdb/precompiled_hands.hpp>,
