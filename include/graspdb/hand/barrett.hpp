@@ -148,6 +148,12 @@ struct Barrett {
     return Eigen::Matrix<double, dof, 1>(1.13, 0.79, 0.79, 0.79);
   }
 
+  /// GraspIt!'s amplitude range, [-4, 4] for both (`PostureStateEigen`'s, as barrett_eigen.xml
+  /// gives no `<Limits>`): the paper's searches, kept rather than the DOFs' reach.
+  static std::array<AmplitudeRange, eigengrasp_dim> eigengrasp_amplitude_ranges() {
+    return {{{-4.0, 4.0}, {-4.0, 4.0}}};
+  }
+
   /// The palm centre facing +z (the identity).
   static Pose approach_frame() { return Pose::Identity(); }
 

@@ -17,7 +17,10 @@
 ///   edge count included (the shipped hands: GraspIt!'s `PointWithFriction<8>`), and, when
 ///   some link's `LinkSpec::contact` is `LinkContact::soft`, `soft_contact_model` for those
 ///   links' contacts (`SoftFinger<8>`); both are default-constructed to make wrenches;
-/// - optionally `fingertips()`: per chain, the fingertip point in its tip link's frame.
+/// - optionally `fingertips()`: per chain, the fingertip point in its tip link's frame;
+/// - optionally `eigengrasp_amplitude_ranges()`: `std::array<AmplitudeRange, eigengrasp_dim>`,
+///   the amplitudes the planner searches each eigengrasp over (GraspIt!'s `<Limits>`); without
+///   it, each eigengrasp's reach over the DOF limits (eigengrasp_reach.hpp).
 ///
 /// `Hand<H>` (hand.hpp) checks the tables' consistency when it is built.
 
@@ -33,6 +36,10 @@
 #include "graspdb/hand/spec.hpp"
 
 namespace graspdb {
+
+/// Whether hand policy H names the amplitude ranges of its eigengrasps.
+template <class H>
+concept HasEigengraspAmplitudeRanges = requires { H::eigengrasp_amplitude_ranges(); };
 
 /// Whether hand policy H names a model for its soft links' contacts.
 template <class H>
@@ -55,6 +62,9 @@ concept HandModel = requires {
   { H::approach_frame() } -> std::convertible_to<Pose>;
   typename H::contact_model;
   requires ContactModel<typename H::contact_model>;
-} && (!HasSoftContactModel<H> || ContactModel<typename H::soft_contact_model>);
+} && (!HasSoftContactModel<H> || ContactModel<typename H::soft_contact_model>) &&
+    (!HasEigengraspAmplitudeRanges<H> || requires {
+      { H::eigengrasp_amplitude_ranges() } -> std::convertible_to<std::array<AmplitudeRange, H::eigengrasp_dim>>;
+    });
 
 }  // namespace graspdb

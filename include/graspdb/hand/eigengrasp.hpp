@@ -19,11 +19,13 @@ typename Hand<H>::Dofs eigengrasp_to_dofs(const Hand<H>& hand,
 /// The amplitudes whose posture is nearest to `q` in the least-squares sense:
 /// `(E^T E)^-1 E^T (q - origin)` (GraspIt!'s projection `(E E^T)^-1 E` with E as rows).
 /// For postures inside the DOF limits this inverts `eigengrasp_to_dofs` on the subspace.
+/// `E^T E` is positive definite (`Hand` checks that the eigengrasps are independent), so a
+/// plain Cholesky factorisation solves it.
 template <HandModel H>
 typename Hand<H>::Amplitudes dofs_to_eigengrasp(const Hand<H>& hand,
                                                 const typename Hand<H>::Dofs& q) noexcept {
   const auto& e = hand.eigengrasp_basis();
-  return (e.transpose() * e).ldlt().solve(e.transpose() * (q - hand.eigengrasp_origin()));
+  return (e.transpose() * e).llt().solve(e.transpose() * (q - hand.eigengrasp_origin()));
 }
 
 }  // namespace graspdb

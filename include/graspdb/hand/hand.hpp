@@ -25,6 +25,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/hand/concepts.hpp"
+#include "graspdb/hand/eigengrasp_reach.hpp"
 #include "graspdb/hand/spec.hpp"
 
 namespace graspdb {
@@ -139,6 +140,12 @@ class Hand {
   const EigengraspBasis& eigengrasp_basis() const noexcept { return basis_; }
   /// The eigengrasp origin clamped into the DOF limits (GraspIt!'s `checkOrigin`).
   const Dofs& eigengrasp_origin() const noexcept { return origin_; }
+  /// The amplitudes the planner searches eigengrasp `e` over: the policy's own
+  /// (`eigengrasp_amplitude_ranges()`), else its reach from the origin over the DOF limits
+  /// (`eigengrasp_reach`), in which case the full range moves its DOFs across their ranges.
+  const AmplitudeRange& amplitude_range(int e) const noexcept {
+    return amplitude_ranges_[static_cast<std::size_t>(e)];
+  }
   /// The approach frame in the palm frame; its z axis is the approach direction.
   const Pose& approach_frame() const noexcept { return approach_frame_; }
   const Vec3 approach_direction() const noexcept { return approach_frame_.linear().col(2); }
@@ -288,6 +295,20 @@ class Hand {
     basis_ = H::eigengrasp_basis();
     for (int e = 0; e < eigengrasp_dim; ++e) basis_.col(e).normalize();
     origin_ = clamp(H::eigengrasp_origin());
+    for (int e = 0; e < eigengrasp_dim; ++e) {
+      AmplitudeRange& r = amplitude_ranges_[static_cast<std::size_t>(e)];
+      const std::string where = "eigengrasp " + std::to_string(e);
+      if constexpr (HasEigengraspAmplitudeRanges<H>) {
+        r = H::eigengrasp_amplitude_ranges()[static_cast<std::size_t>(e)];
+        if (!(std::isfinite(r.lower) && std::isfinite(r.upper) && r.lower <= 0.0 && 0.0 <= r.upper &&
+              r.lower < r.upper)) {
+          fail(where, "amplitude range must be finite with lower <= 0 <= upper, lower < upper");
+        }
+      } else {
+        r = eigengrasp_reach(origin_, basis_.col(e), lower_, upper_);
+        if (!(r.lower < r.upper)) fail(where, "moves no DOF whose limits leave it a range");
+      }
+    }
 
     for (int c = 0; c < chain_count; ++c) {
       chain_base_[static_cast<std::size_t>(c)] = chain_base_pose(H::chains[static_cast<std::size_t>(c)]);
@@ -382,6 +403,7 @@ class Hand {
   Dofs lower_, upper_, velocity_;
   EigengraspBasis basis_;
   Dofs origin_;
+  std::array<AmplitudeRange, eigengrasp_dim> amplitude_ranges_;
   std::array<Pose, chain_count> chain_base_;
   std::array<std::pair<int, int>, chain_count> chain_joints_;
   /// Per joint: the DH tail `Tz(d) Tx(a) Rx(alpha)` (a fixed joint's whole transform), the

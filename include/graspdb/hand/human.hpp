@@ -337,6 +337,13 @@ struct Human {
   /// The Santello origin (`human_santello_origin()`).
   static Eigen::Matrix<double, dof, 1> eigengrasp_origin() { return human_santello_origin(); }
 
+  /// GraspIt!'s amplitude range, [-4, 4] for both (human_eigen.xml's `<Limits>`, and
+  /// `PostureStateEigen`'s default for human_eigen_cgdb.xml, which gives none): the paper's
+  /// searches, kept rather than the DOFs' reach.
+  static std::array<AmplitudeRange, eigengrasp_dim> eigengrasp_amplitude_ranges() {
+    return {{{-4.0, 4.0}, {-4.0, 4.0}}};
+  }
+
   /// At GraspIt!'s reference location (-130, -15, 0) mm on the palmar face, approaching along
   /// -y: x = (1, 0, 0), y = (0, 0, 1), z = (0, -1, 0) in the palm frame.
   static Pose approach_frame() {

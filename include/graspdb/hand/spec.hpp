@@ -41,6 +41,14 @@ struct DofSpec {
   DofKind kind = DofKind::rigid;
 };
 
+/// The amplitudes an eigengrasp is searched over, `lower <= 0 <= upper` (amplitude 0 is the
+/// eigengrasp origin). A hand policy may name its own per eigengrasp (GraspIt!'s `<Limits>` in
+/// an eigengrasp file); otherwise `Hand` derives them from the DOF limits (eigengrasp_reach.hpp).
+struct AmplitudeRange {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
 /// How a joint moves: turning about its axis, sliding along it, or not at all (a URDF fixed
 /// joint, kept so that a URDF's links stay as written).
 enum class JointKind { revolute, prismatic, fixed };

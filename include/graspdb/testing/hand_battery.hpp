@@ -17,8 +17,9 @@
 ///   touches or overlaps the link before it in its chain (the palm for a chain's first link),
 ///   so no finger floats free of the hand.
 /// - `EigengraspsRoundTripInsideTheLimits`: from the origin every eigengrasp moves the
-///   posture within the limits, postures map back to their amplitudes, and the projection of
-///   any posture is its least-squares one.
+///   posture within the limits (by amplitudes of 1 % to 100 % of its `Hand::amplitude_range`
+///   either way), postures map back to their amplitudes, and the projection of any posture is
+///   its least-squares one.
 /// - `PosturesRespectTheLimits`: the origin lies within the DOF limits, postures within them
 ///   give joint values within the joint limits, clamping and eigengrasps keep any input within
 ///   them, and so does closing the hand.
@@ -313,13 +314,14 @@ TYPED_TEST_P(HandBattery, EigengraspsRoundTripInsideTheLimits) {
   // postures on the way map back to their amplitudes.
   for (int e = 0; e < dims; ++e) {
     int inside_steps = 0;
-    for (const double t : {0.05, -0.05, 0.2, -0.2, 0.5, -0.5, 1.0, -1.0}) {
-      const Amplitudes a = t * Amplitudes::Unit(e);
-      if (!inside(a)) continue;
+    const graspdb::AmplitudeRange& range = hand.amplitude_range(e);
+    for (const double t : {0.01, -0.01, 0.05, -0.05, 0.2, -0.2, 0.5, -0.5, 1.0, -1.0}) {
+      const Amplitudes a = t * (t > 0.0 ? range.upper : -range.lower) * Amplitudes::Unit(e);
+      if (a.isZero() || !inside(a)) continue;
       ++inside_steps;
       const Dofs q = graspdb::eigengrasp_to_dofs(hand, a);
       EXPECT_LT((graspdb::dofs_to_eigengrasp(hand, q) - a).norm(), 1e-12)
-          << "eigengrasp " << e << " amplitude " << t;
+          << "eigengrasp " << e << " amplitude " << a[e];
     }
     EXPECT_GT(inside_steps, 0) << "eigengrasp " << e << " leaves the limits both ways at once";
   }
