@@ -2,17 +2,22 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "graspdb/collision/closest_point.hpp"
 #include "graspdb/geometry/primitives.hpp"
 #include "graspdb/hand/barrett.hpp"
 #include "graspdb/hand/eigengrasp.hpp"
 #include "graspdb/precompiled_hands.hpp"
+#include "hand/parallel_jaw.hpp"
 
 namespace graspdb {
 namespace {
@@ -261,6 +266,150 @@ TEST(EigengraspPlanner, RejectsBadOptions) {
   EigengraspPlannerOptions o;
   o.threads = 0;
   EXPECT_THROW(plan_eigengrasp(hand, ball, o), Error);
+}
+
+// --- amplitude ranges: the parallel jaw (one prismatic DOF, a 0.06 m stroke) -------------------
+
+using test_hands::ParallelJaw;
+
+// The jaw searched over GraspIt!'s fixed [-4, 4], as every hand was before amplitude ranges.
+struct JawOverGraspItsRange : ParallelJaw {
+  static std::array<AmplitudeRange, eigengrasp_dim> eigengrasp_amplitude_ranges() { return {{{-4.0, 4.0}}}; }
+};
+
+TEST(EigengraspSearchSpace, AmplitudesSpanEachEigengraspsRange) {
+  const Object cube(make_box(Vec3(0.04, 0.04, 0.04)), "cube");
+  const Hand<ParallelJaw> jaw;
+  const AnnealingVariable& stroke = SearchSpace<ParallelJaw>(jaw, cube).variables()[0];
+  EXPECT_EQ(stroke.lower, 0.0);
+  EXPECT_EQ(stroke.upper, ParallelJaw::stroke);
+  EXPECT_EQ(stroke.max_jump, 0.25 * ParallelJaw::stroke);
+  // The Barrett hand keeps GraspIt!'s [-4, 4] with jumps of 2.
+  const Hand<Policy> barrett;
+  for (int e = 0; e < 2; ++e) {
+    const AnnealingVariable& v = SearchSpace<Policy>(barrett, cube).variables()[static_cast<std::size_t>(e)];
+    EXPECT_EQ(v.lower, -4.0);
+    EXPECT_EQ(v.upper, 4.0);
+    EXPECT_EQ(v.max_jump, 2.0);
+  }
+}
+
+// The parent's annealing over the jaw's space (GraspIt!'s default schedule, every state legal,
+// one energy everywhere, so every candidate is taken): the strokes of its pre-grasps, checking
+// on the way that every amplitude stays within the hand's amplitude range.
+template <HandModel Jaw = ParallelJaw>
+std::vector<double> jaw_annealing_strokes(std::uint64_t seed, int steps) {
+  const Object cube(make_box(Vec3(0.04, 0.04, 0.04)), "cube");
+  const Hand<Jaw> jaw;
+  const SearchSpace<Jaw> space(jaw, cube);
+  using Vector = typename SearchSpace<Jaw>::Vector;
+  SimulatedAnnealing<SearchSpace<Jaw>::dim> annealing(AnnealingSchedule::graspit_default(), space.variables(),
+                                                       Vector::Zero(), seed);
+  std::vector<double> strokes;
+  for (int step = 0; step < steps; ++step) {
+    annealing.step([](const Vector&) { return 0.0; }, [](const Vector&) { return true; });
+    const double a = SearchSpace<Jaw>::amplitudes(annealing.state())[0];
+    EXPECT_GE(a, jaw.amplitude_range(0).lower) << step;
+    EXPECT_LE(a, jaw.amplitude_range(0).upper) << step;
+    strokes.push_back(space.state(annealing.state()).dofs[0]);
+  }
+  return strokes;
+}
+
+// How many of `strokes` sit at either end of the jaw's stroke.
+int strokes_at_an_end(const std::vector<double>& strokes) {
+  return static_cast<int>(std::count_if(strokes.begin(), strokes.end(), [](double s) {
+    return s == 0.0 || s == ParallelJaw::stroke;
+  }));
+}
+
+TEST(EigengraspSearchSpace, TheJawsSampledStrokesSpanItsStrokeWithinTheBounds) {
+  const std::vector<double> strokes = jaw_annealing_strokes(11, 2000);
+  // Every quarter of the stroke is visited, and few states sit at either end.
+  std::array<int, 4> quarters{};
+  for (const double s : strokes) {
+    ++quarters[static_cast<std::size_t>(std::min(3, static_cast<int>(4.0 * s / ParallelJaw::stroke)))];
+  }
+  for (const int q : quarters) EXPECT_GT(q, 100) << quarters[0] << ' ' << quarters[1] << ' ' << quarters[2] << ' ' << quarters[3];
+  EXPECT_LT(strokes_at_an_end(strokes), 100);
+  // Over GraspIt!'s [-4, 4] nearly every state clamps the jaw fully open or fully closed.
+  EXPECT_GT(strokes_at_an_end(jaw_annealing_strokes<JawOverGraspItsRange>(11, 2000)), 1900);
+}
+
+TEST(EigengraspSearchSpace, TheJawsSampledStrokesFollowTheSeed) {
+  EXPECT_EQ(jaw_annealing_strokes(3, 300), jaw_annealing_strokes(3, 300));
+  EXPECT_NE(jaw_annealing_strokes(3, 300), jaw_annealing_strokes(4, 300));
+}
+
+// The planner on the jaw and a 40 mm cube, for a budget of 30,000 clock reads (about as many
+// grasp evaluations; it needs about 2,300 for 8 grasps): the grasps it finds grip the cube with
+// both pads, from pre-grasps whose strokes differ and lie within the stroke. (Over GraspIt!'s
+// [-4, 4] 54 of the 57 pre-grasps it finds in the whole budget are fully open.)
+class JawOnACube : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    jaw_ = std::make_unique<Hand<ParallelJaw>>();
+    cube_ = std::make_unique<Object>(make_box(Vec3(0.04, 0.04, 0.04)), "cube");
+    EigengraspPlannerOptions o;
+    o.grasps = 8;
+    o.time_limit = 1e15;
+    o.seed = 3;
+    o.polish_options.max_evaluations = 8;
+    const TickingClock clock;
+    result_ = std::make_unique<EigengraspPlannerResult>(plan_eigengrasp(*jaw_, *cube_, o, Deadline(30000.0, clock)));
+  }
+  static void TearDownTestSuite() {
+    result_.reset();
+    cube_.reset();
+    jaw_.reset();
+  }
+  static std::unique_ptr<Hand<ParallelJaw>> jaw_;
+  static std::unique_ptr<Object> cube_;
+  static std::unique_ptr<EigengraspPlannerResult> result_;
+};
+std::unique_ptr<Hand<ParallelJaw>> JawOnACube::jaw_;
+std::unique_ptr<Object> JawOnACube::cube_;
+std::unique_ptr<EigengraspPlannerResult> JawOnACube::result_;
+
+TEST_F(JawOnACube, FindsGraspsFromPregraspsOfDifferentStrokes) {
+  const auto& grasps = result_->grasps;
+  EXPECT_EQ(result_->status, PlannerStatus::found);
+  ASSERT_EQ(grasps.size(), 8u);
+  double lowest = ParallelJaw::stroke, highest = 0.0;
+  for (const Grasp& g : grasps) {
+    ASSERT_EQ(g.pregrasp_eigen.size(), 1u);
+    EXPECT_GE(g.pregrasp_eigen[0], 0.0);
+    EXPECT_LE(g.pregrasp_eigen[0], ParallelJaw::stroke);
+    EXPECT_EQ(g.pregrasp_dofs[0], g.pregrasp_eigen[0]);
+    lowest = std::min(lowest, g.pregrasp_dofs[0]);
+    highest = std::max(highest, g.pregrasp_dofs[0]);
+  }
+  EXPECT_GT(highest - lowest, 0.01) << lowest << " to " << highest;
+}
+
+TEST_F(JawOnACube, EveryGraspHoldsTheCubeBetweenBothPadsWithoutPenetrating) {
+  for (const Grasp& g : result_->grasps) {
+    EXPECT_GT(g.epsilon, 0.0);
+    bool left = false, right = false;
+    for (const Contact& c : g.contacts) {
+      left = left || c.link == ParallelJaw::left_pad;
+      right = right || c.link == ParallelJaw::right_pad;
+      EXPECT_LT(closest_point(cube_->tree(), c.point)->distance, 1e-6);
+    }
+    EXPECT_TRUE(left && right) << g.contacts.size() << " contacts";
+    // The pads are parallel planes touching the cube, so their gap lies between its edge and
+    // its space diagonal; each finger's joint value is its travel in from the open jaw.
+    const double open_face = ParallelJaw::finger_y - ParallelJaw::pad_half_thickness;
+    const double gap = 2.0 * open_face - g.grasp_joints[0] - g.grasp_joints[2];
+    EXPECT_GE(gap, 0.04 - 1e-4);
+    EXPECT_LE(gap, 0.04 * std::sqrt(3.0));
+    HandScratch<ParallelJaw> scratch;
+    HandState<ParallelJaw> closed;
+    closed.pose = g.grasp_pose;
+    closed.dofs[0] = g.grasp_dofs[0];
+    for (int j = 0; j < closed.joints.size(); ++j) closed.joints[j] = g.grasp_joints[static_cast<std::size_t>(j)];
+    EXPECT_FALSE(in_collision(*jaw_, closed, *cube_, scratch));
+  }
 }
 
 }  // namespace

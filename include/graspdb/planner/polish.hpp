@@ -32,7 +32,8 @@ struct PolishOptions {
   /// Objective evaluations (each an approach + autograsp + epsilon).
   int max_evaluations = 60;
   /// Trust region half-widths: translation as a fraction of the search space's half range,
-  /// angles (theta, phi, alpha) in radians, amplitudes in amplitude units.
+  /// angles (theta, phi, alpha) in radians, amplitudes in eighths of each amplitude's range
+  /// (`Hand::amplitude_range`; GraspIt!'s [-4, 4] is 8 wide, so there these are amplitudes).
   double translation = 0.02;
   double rotation = 0.1;
   double amplitude = 0.25;
@@ -100,7 +101,7 @@ PolishResult polish_grasp(const Hand<H>& hand, const Object& object, const Searc
   std::vector<double> lower(dim), upper(dim), x(dim);
   for (int i = 0; i < dim; ++i) {
     const AnnealingVariable& var = space.variables()[static_cast<std::size_t>(i)];
-    const double width = i < eigen_dim       ? options.amplitude
+    const double width = i < eigen_dim       ? options.amplitude * (var.upper - var.lower) / 8.0
                          : i < eigen_dim + 3 ? options.translation * space.half_range()
                                              : options.rotation;
     lower[static_cast<std::size_t>(i)] = var.circular ? v0[i] - width : std::max(var.lower, v0[i] - width);

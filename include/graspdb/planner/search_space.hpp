@@ -1,8 +1,11 @@
 #pragma once
 /// \file
 /// The eigengrasp planner's search space (GraspIt!'s POSE_EIGEN + SPACE_AXIS_ANGLE state): the
-/// eigengrasp amplitudes, each in [-4, 4] with jumps of up to 2, then the approach frame's
-/// placement relative to the object's centre, translation (tx, ty, tz) and rotation by angle
+/// eigengrasp amplitudes, each over its `Hand::amplitude_range` with jumps of up to a quarter
+/// of it (GraspIt!'s [-4, 4] with jumps of 2, which the Barrett and human hands keep; a hand
+/// without ranges of its own searches each eigengrasp's reach over the DOF limits, so a 60 mm
+/// prismatic stroke is searched over [0, 0.06] and not clamped open by [-4, 4]), then the
+/// approach frame's placement relative to the object's centre, translation (tx, ty, tz) and rotation by angle
 /// alpha in [0, pi] about the axis (sin theta cos phi, sin theta sin phi, cos theta), theta in
 /// [0, pi], phi in [-pi, pi) circular. GraspIt!'s translation range, +-250 mm with jumps of
 /// 150 mm, suits objects of a hand's size; here the half-range is the object's maximum radius
@@ -40,7 +43,10 @@ class SearchSpace {
                                   hand.link_radius(k));
     }
     half_range_ = object.max_radius() + reach;
-    for (int e = 0; e < eigen_dim; ++e) variables_[static_cast<std::size_t>(e)] = {-4.0, 4.0, 2.0, false};
+    for (int e = 0; e < eigen_dim; ++e) {
+      const AmplitudeRange& r = hand.amplitude_range(e);
+      variables_[static_cast<std::size_t>(e)] = {r.lower, r.upper, 0.25 * (r.upper - r.lower), false};
+    }
     for (int t = 0; t < 3; ++t) {
       variables_[static_cast<std::size_t>(eigen_dim + t)] = {-half_range_, half_range_, 0.6 * half_range_, false};
     }
