@@ -212,6 +212,14 @@ class ConvexPolytope {
 
   /// The hull's vertices (all input points when the set is flat).
   std::span<const Vec3> vertices() const noexcept { return vertices_; }
+  /// The hull's flat faces (none when the set is flat): face f's outward unit normal, and its
+  /// corners as indices into `vertices()`, counter-clockwise seen from outside.
+  std::size_t face_count() const noexcept { return faces_.normals.size(); }
+  const Vec3& face_normal(std::size_t f) const noexcept { return faces_.normals[f]; }
+  std::span<const std::uint32_t> face_corners(std::size_t f) const noexcept {
+    return std::span<const std::uint32_t>(faces_.corners)
+        .subspan(faces_.starts[f], faces_.starts[f + 1] - faces_.starts[f]);
+  }
   /// True when support queries climb the hull graph rather than scanning.
   bool climbs() const noexcept { return !offsets_.empty(); }
   double margin() const noexcept { return margin_; }
@@ -288,6 +296,7 @@ class ConvexPolytope {
       vertices_.assign(points.begin(), points.end());
       summarise();
     }
+    faces_ = detail::hull_polygons(vertices_);
   }
 
   void summarise() noexcept {
@@ -332,6 +341,7 @@ class ConvexPolytope {
   std::vector<Vec3> vertices_;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> neighbours_;
+  detail::HullPolygons faces_;
   std::array<std::uint32_t, 6> axis_start_{};
   Aabb bounds_;
   Vec3 center_ = Vec3::Zero();

@@ -6,6 +6,10 @@
 /// - the normal is the direction between the nearest points, from the link to the object
 ///   (a link touching a triangle only at its edge pushes along that direction, not along
 ///   the triangle's face normal); the face normal only when the gap is below 1e-7 m;
+/// - where a flat face of a link shape lies flush on the object, the contacts of the
+///   triangles there are replaced by the corners of the face's contact patch
+///   (collision/contact_patch.hpp), so a flat pad on a flat face resists torques as a real
+///   pad does;
 /// - contacts of one link closer than 3 mm on both bodies are merged, keeping the nearer pair
 ///   (CONTACT_DUPLICATE_THRESHOLD);
 /// - contacts of one link with the same normal (dot > 1 - 1e-3), such as a flat link face on
@@ -17,6 +21,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "graspdb/collision/contact_patch.hpp"
 #include "graspdb/collision/contacts.hpp"
 #include "graspdb/contact/contact.hpp"
 #include "graspdb/geometry/object.hpp"
@@ -84,6 +89,8 @@ inline void compact_coplanar(std::vector<Contact>& contacts, std::size_t first,
 struct ContactSearchOptions {
   double threshold = 1e-4;
   double merge_distance = 3e-3;
+  /// Contact patches on flush flat faces; off, a face gives its nearest points only.
+  bool patches = true;
 };
 
 /// Replaces `scratch.contacts` by the contacts of the links at their poses in
@@ -102,6 +109,10 @@ void find_grasp_contacts(const Hand<H>& hand, const Object& object, HandScratch<
       const Pose pose = scratch.world_links[static_cast<std::size_t>(k)] * placed.offset;
       if (!world_bounds(placed.shape, pose).overlaps(object_box)) continue;
       find_contacts(object.tree(), placed.shape, pose, options.threshold, scratch.mesh_contacts);
+      if (options.patches) {
+        patch_flush_contacts(object.tree(), placed.shape, pose, options.threshold, scratch.mesh_contacts,
+                             scratch.patch);
+      }
       for (const MeshContact& m : scratch.mesh_contacts) {
         bool merged = false;
         for (MeshContact& kept : scratch.link_contacts) {

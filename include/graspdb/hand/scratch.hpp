@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graspdb/collision/advance.hpp"
+#include "graspdb/collision/contact_patch.hpp"
 #include "graspdb/collision/mesh_contact.hpp"
 #include "graspdb/contact/contact.hpp"
 #include "graspdb/hand/hand.hpp"
@@ -29,6 +30,8 @@ struct HandScratch {
   std::vector<MeshContact> link_contacts;
   std::vector<Contact> contacts;
   std::vector<std::size_t> hull_order;
+  /// The contact patches' working memory.
+  ContactPatchScratch patch;
   std::vector<Wrench> wrenches;
   /// Friction-cone forces of virtual contacts (the planners' potential-quality energy).
   std::vector<Vec3> forces;

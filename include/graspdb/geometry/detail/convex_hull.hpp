@@ -258,6 +258,61 @@ inline std::optional<std::vector<HullFace>> hull_faces(std::span<const Vec3> p) 
   return std::optional<std::vector<HullFace>>(std::move(faces));
 }
 
+/// A hull's flat faces as polygons: face f has the outward unit normal `normals[f]` and the
+/// corners `corners[starts[f] .. starts[f + 1])` (indices into the hull's input points),
+/// counter-clockwise seen from outside.
+struct HullPolygons {
+  std::vector<Vec3> normals;
+  std::vector<std::uint32_t> starts{0};
+  std::vector<std::uint32_t> corners;
+};
+
+/// The flat faces of the hull of `p`: its triangles merged where coplanar (normals within
+/// 1e-9, offsets within the hull tolerance). No faces when `hull_faces` gives no hull.
+inline HullPolygons hull_polygons(std::span<const Vec3> p) {
+  HullPolygons out;
+  const std::optional<std::vector<HullFace>> faces = hull_faces(p);
+  if (!faces) return out;
+  double scale = 0.0;
+  for (const Vec3& q : p) scale = std::max(scale, q.cwiseAbs().maxCoeff());
+  const double eps = 1e-10 * scale;
+  std::vector<bool> taken(faces->size(), false);
+  std::vector<std::uint32_t> group;
+  for (std::size_t f = 0; f < faces->size(); ++f) {
+    const HullFace& face = (*faces)[f];
+    if (!face.alive || taken[f]) continue;
+    group.clear();
+    for (std::size_t g = f; g < faces->size(); ++g) {
+      const HullFace& other = (*faces)[g];
+      if (!other.alive || taken[g] || other.normal.dot(face.normal) < 1.0 - 1e-9 ||
+          std::abs(other.offset - face.offset) > eps) {
+        continue;
+      }
+      taken[g] = true;
+      group.insert(group.end(), other.v.begin(), other.v.end());
+    }
+    std::sort(group.begin(), group.end());
+    group.erase(std::unique(group.begin(), group.end()), group.end());
+    // Convex polygon: its corners sorted by angle about their centroid are in order.
+    Vec3 centre = Vec3::Zero();
+    for (const std::uint32_t v : group) centre += p[v];
+    centre /= static_cast<double>(group.size());
+    const Vec3 u = (p[group[0]] - centre).normalized();
+    const Vec3 w = face.normal.cross(u);
+    const auto angle = [&](std::uint32_t v) {
+      const Vec3 d = p[v] - centre;
+      return std::atan2(d.dot(w), d.dot(u));
+    };
+    std::sort(group.begin(), group.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return angle(a) < angle(b); });
+    out.normals.push_back(face.normal);
+    out.corners.insert(out.corners.end(), group.begin(), group.end());
+    out.starts.push_back(static_cast<std::uint32_t>(out.corners.size()));
+  }
+  return out;
+}
+
+
 /// The vertex graph of the hull of `p` (see `hull_faces` for when it is nullopt).
 inline std::optional<HullGraph> hull_graph(std::span<const Vec3> p) {
   const std::optional<std::vector<HullFace>> faces = hull_faces(p);
