@@ -103,6 +103,41 @@ TEST(ContactPatch, FaceOverASmallerSquareGivesTheIntersectionPolygon) {
                  1e-12);
 }
 
+TEST(ContactPatch, PolytopeFacesAreItsHullsAndPatchAsTheBoxs) {
+  // The hull of a box's 8 corners and 7 points inside or on its faces: 6 square faces, and
+  // resting on the square as the box does, the same patch.
+  const Vec3 h(0.01, 0.015, 0.005);
+  std::vector<Vec3> points;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      for (const double sz : {-1.0, 1.0}) points.emplace_back(sx * h.x(), sy * h.y(), sz * h.z());
+    }
+  }
+  for (int k = 0; k < 3; ++k) points.push_back(0.5 * h[k] * Vec3::Unit(k));
+  for (int k = 0; k < 3; ++k) points.push_back(h[k] * Vec3::Unit(k) + 0.3 * h[(k + 1) % 3] * Vec3::Unit((k + 1) % 3));
+  points.push_back(Vec3::Zero());
+  const ConvexPolytope polytope(points);
+  ASSERT_EQ(polytope.face_count(), 6u);
+  for (std::size_t f = 0; f < 6; ++f) {
+    const Vec3 n = polytope.face_normal(f);
+    EXPECT_NEAR(n.cwiseAbs().maxCoeff(), 1.0, 1e-12);
+    ASSERT_EQ(polytope.face_corners(f).size(), 4u) << f;
+    for (const std::uint32_t v : polytope.face_corners(f)) EXPECT_NEAR(polytope.vertices()[v].dot(n), h.dot(n.cwiseAbs()), 1e-12);
+  }
+  const AabbTree tree = square_tree(-0.1, 0.1);
+  const Pose pose = patch_pose(Vec3(0.004, -0.003, 0.005 + 5e-5), about(Vec3::UnitZ(), 0.3));
+  ContactPatchScratch scratch;
+  std::vector<MeshContact> from_box, from_polytope;
+  find_contacts(tree, Box(h), pose, patch_threshold, from_box);
+  patch_flush_contacts(tree, Box(h), pose, patch_threshold, from_box, scratch);
+  find_contacts(tree, polytope, pose, patch_threshold, from_polytope);
+  patch_flush_contacts(tree, polytope, pose, patch_threshold, from_polytope, scratch);
+  ASSERT_EQ(from_box.size(), 4u);
+  std::vector<Vec3> expected;
+  for (const MeshContact& c : from_box) expected.push_back(c.object_point);
+  expect_corners(from_polytope, expected, 1e-12);
+}
+
 TEST(ContactPatch, FaceTiltedBeyondTheFlushAngleGivesNoPatch) {
   // The face's lowest edge 50 um above the plane: tilted 0.12 rad it is no patch and the
   // nearest-point contacts stay; tilted 0.05 rad it is a strip along that edge, as wide as
