@@ -19,6 +19,7 @@
 /// moves out by the margin). Spheres, capsules and cylinders have none here.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -177,9 +178,11 @@ inline std::size_t append_face_patch(const AabbTree& tree, std::span<const Vec3>
       };
       clip([&](const detail::PatchVertex& v) { return threshold - v.gap; });
       clip([&](const detail::PatchVertex& v) { return threshold + v.gap; });
-      for (const auto& [a, b] : {std::pair{&t.a, &t.b}, {&t.b, &t.c}, {&t.c, &t.a}}) {
-        const Vec3 inward = m.cross(*b - *a).normalized();
-        clip([&](const detail::PatchVertex& v) { return (v.point - *a).dot(inward); });
+      const std::array<const Vec3*, 3> corner{&t.a, &t.b, &t.c};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Vec3& from = *corner[k];
+        const Vec3 inward = m.cross(*corner[(k + 1) % 3] - from).normalized();
+        clip([&](const detail::PatchVertex& v) { return (v.point - from).dot(inward); });
       }
       if (scratch.polygon.empty()) continue;
       for (const detail::PatchVertex& v : scratch.polygon) {
