@@ -132,7 +132,7 @@ int flush_face(const S&, const Vec3&, double, std::vector<Vec3>&, Vec3&) {
 /// signed gap and the triangle's index. Appends the indices of the triangles that gave a
 /// piece to `scratch.triangles`; returns the number of corners appended (0: not flush).
 /// Throws `Error` unless the threshold is finite and non-negative and the face has 3 corners
-/// or more.
+/// or more. Safe from many threads on one tree, each with its own scratch and output.
 inline std::size_t append_face_patch(const AabbTree& tree, std::span<const Vec3> face,
                                      const Vec3& outward, double threshold,
                                      ContactPatchScratch& scratch, std::vector<MeshContact>& out) {
