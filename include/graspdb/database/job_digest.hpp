@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "graspdb/core/detail/fnv1a.hpp"
 #include "graspdb/core/number_text.hpp"
 #include "graspdb/database/detail/field_text.hpp"
 #include "graspdb/planner/grasp.hpp"
@@ -55,22 +56,13 @@ class JobDigest {
   }
   /// The digest, `N:h`.
   std::string text() const {
-    static constexpr char digits[] = "0123456789abcdef";
-    std::string hex(16, '0');
-    std::uint64_t x = hash_;
-    for (int i = 15; i >= 0; --i, x >>= 4) hex[static_cast<std::size_t>(i)] = digits[x & 15];
-    return std::to_string(grasps_) + ":" + hex;
+    return std::to_string(grasps_) + ":" + detail::hex64(hash_);
   }
 
  private:
-  void mix(std::string_view bytes) noexcept {
-    for (const char c : bytes) {
-      hash_ ^= static_cast<unsigned char>(c);
-      hash_ *= 0x100000001b3ULL;
-    }
-  }
+  void mix(std::string_view bytes) noexcept { hash_ = detail::fnv1a(bytes, hash_); }
 
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+  std::uint64_t hash_ = detail::fnv1a_offset_basis;
   std::size_t grasps_ = 0;
 };
 

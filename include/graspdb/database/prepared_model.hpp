@@ -9,9 +9,11 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "graspdb/core/detail/fnv1a.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/core/types.hpp"
@@ -48,19 +50,6 @@ struct PreparedModel {
   std::uint64_t digest = 0;
 };
 
-namespace detail {
-
-inline std::uint64_t fnv1a(std::span<const char> bytes,
-                           std::uint64_t hash = 0xcbf29ce484222325ULL) noexcept {
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
-}  // namespace detail
-
 /// Loads `file` and computes its record: the rescale into `range`, the radius, centre and
 /// principal axes at graspable size, the descriptor (when `with_descriptor`) and the radius
 /// at each of `scales` (each measured on `scaled_model_mesh`). Throws `Error` naming the file
@@ -72,7 +61,7 @@ inline PreparedModel prepare_model(const ModelFile& file, std::span<const double
   m.file = file;
   try {
     const std::vector<char> bytes = read_file_bytes(file.path);
-    m.digest = detail::fnv1a(bytes);
+    m.digest = detail::fnv1a(std::string_view(bytes.data(), bytes.size()));
     const TriMesh mesh = load_mesh(file.path);
     validate(mesh, file.path.string());
     const MassProperties props = mass_properties(mesh);

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "graspdb/core/detail/fnv1a.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/database/build_jobs.hpp"
@@ -51,19 +52,12 @@ inline std::vector<std::pair<std::string, std::string>> build_settings(const Bui
           {"build.neighbours", std::to_string(o.neighbours)}};
 }
 
-inline std::string hex64(std::uint64_t x) {
-  static constexpr char digits[] = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, x >>= 4) s[static_cast<std::size_t>(i)] = digits[x & 15];
-  return s;
-}
-
 /// A digest of the directory's models: names, relative paths and file digests in name order.
 inline std::string models_digest(std::span<const PreparedModel> models) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = fnv1a_offset_basis;
   for (const PreparedModel& m : models) {
     const std::string line = m.file.name + '\n' + m.file.relative_path + '\n' + hex64(m.digest) + '\n';
-    h = fnv1a(std::span<const char>(line.data(), line.size()), h);
+    h = fnv1a(line, h);
   }
   return std::to_string(models.size()) + ":" + hex64(h);
 }
