@@ -20,7 +20,7 @@
 #include <tuple>
 #include <vector>
 
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/random.hpp"
 
@@ -81,10 +81,10 @@ inline std::string scale_text(double scale) {
 /// an FNV-1a hash of the names and the scale's canonical text, mixed with the seed.
 inline std::uint64_t job_seed(std::uint64_t seed, std::string_view model, double scale,
                               std::string_view hand) noexcept {
-  std::uint64_t h = detail::fnv1a_offset_basis;
+  std::uint64_t h = fnv1a_offset_basis;
   const auto mix = [&h](std::string_view s) {
-    h = detail::fnv1a(s, h);
-    h = detail::fnv1a("\xff", h);  // separator: ("ab", "c") and ("a", "bc") differ
+    h = fnv1a(s, h);
+    h = fnv1a("\xff", h);  // separator: ("ab", "c") and ("a", "bc") differ
   };
   mix(model);
   char buffer[32];

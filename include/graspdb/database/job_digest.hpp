@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/number_text.hpp"
 #include "graspdb/database/detail/field_text.hpp"
 #include "graspdb/planner/grasp.hpp"
@@ -56,13 +56,13 @@ class JobDigest {
   }
   /// The digest, `N:h`.
   std::string text() const {
-    return std::to_string(grasps_) + ":" + detail::hex64(hash_);
+    return std::to_string(grasps_) + ":" + hex64(hash_);
   }
 
  private:
-  void mix(std::string_view bytes) noexcept { hash_ = detail::fnv1a(bytes, hash_); }
+  void mix(std::string_view bytes) noexcept { hash_ = fnv1a(bytes, hash_); }
 
-  std::uint64_t hash_ = detail::fnv1a_offset_basis;
+  std::uint64_t hash_ = fnv1a_offset_basis;
   std::size_t grasps_ = 0;
 };
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/core/types.hpp"
@@ -61,7 +61,7 @@ inline PreparedModel prepare_model(const ModelFile& file, std::span<const double
   m.file = file;
   try {
     const std::vector<char> bytes = read_file_bytes(file.path);
-    m.digest = detail::fnv1a(std::string_view(bytes.data(), bytes.size()));
+    m.digest = fnv1a(std::string_view(bytes.data(), bytes.size()));
     const TriMesh mesh = load_mesh(file.path);
     validate(mesh, file.path.string());
     const MassProperties props = mass_properties(mesh);

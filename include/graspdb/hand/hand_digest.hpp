@@ -16,7 +16,7 @@
 /// zero), changes the digest; two builds of the same policy give the same digest on any
 /// platform, in any run.
 ///
-/// Algorithm: FNV-1a 64 (`core/detail/fnv1a.hpp`) over a canonical byte stream made of
+/// Algorithm: FNV-1a 64 (`core/fnv1a.hpp`) over a canonical byte stream made of
 /// 8-byte little-endian words: an integer (or a bool, an enum's value) as its two's
 /// complement, a double as its IEEE-754 bits, a string as its length in bytes followed by its
 /// bytes. The stream begins with the string "graspdb hand digest 1", then, in this order:
@@ -47,7 +47,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/types.hpp"
 #include "graspdb/geometry/convex_shapes.hpp"
 #include "graspdb/hand/hand.hpp"
@@ -183,13 +183,13 @@ std::string hand_digest_stream(const Hand<H>& hand) {
 /// The digest of `hand` (see the file comment): FNV-1a 64 of its canonical byte stream.
 template <HandModel H>
 std::uint64_t hand_digest(const Hand<H>& hand) {
-  return detail::fnv1a(detail::hand_digest_stream(hand));
+  return fnv1a(detail::hand_digest_stream(hand));
 }
 
 /// `hand_digest(hand)` as 16 lowercase hex digits, the form databases record and print.
 template <HandModel H>
 std::string hand_digest_text(const Hand<H>& hand) {
-  return detail::hex64(hand_digest(hand));
+  return hex64(hand_digest(hand));
 }
 
 }  // namespace graspdb

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/database/build_jobs.hpp"

@@ -3,11 +3,12 @@
 /// FNV-1a (64 bit), the one byte-stream hash behind graspdb's digests (model files, job
 /// contents, hands), and the 16-hex-digit text those digests are written in.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace graspdb::detail {
+namespace graspdb {
 
 /// FNV-1a's 64-bit offset basis: the hash of no bytes.
 inline constexpr std::uint64_t fnv1a_offset_basis = 0xcbf29ce484222325ULL;
@@ -30,4 +31,4 @@ inline std::string hex64(std::uint64_t x) {
   return s;
 }
 
-}  // namespace graspdb::detail
+}  // namespace graspdb
