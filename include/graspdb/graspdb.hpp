@@ -4,6 +4,7 @@
 
 #include "graspdb/core/error.hpp"
 #include "graspdb/core/file_bytes.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/number_text.hpp"
 #include "graspdb/core/parallel.hpp"
 #include "graspdb/core/random.hpp"
@@ -59,6 +60,7 @@
 #include "graspdb/hand/grasp_contacts.hpp"
 #include "graspdb/hand/grasp_quality.hpp"
 #include "graspdb/hand/hand.hpp"
+#include "graspdb/hand/hand_digest.hpp"
 #include "graspdb/hand/hand_state.hpp"
 #include "graspdb/hand/human.hpp"
 #include "graspdb/hand/material.hpp"
@@ -107,6 +109,7 @@
 #include "graspdb/database/builder.hpp"
 #include "graspdb/database/cgdb_text.hpp"
 #include "graspdb/database/compare.hpp"
+#include "graspdb/database/hand_digests.hpp"
 #include "graspdb/database/merge.hpp"
 #include "graspdb/database/prepared_model.hpp"
 #include "graspdb/database/records.hpp"

@@ -172,7 +172,10 @@ TEST(StoreCheck, AVersionOneStoreChecksWithANoteAndNoDigests) {
   EXPECT_EQ(c.schema_version, 1);
   EXPECT_EQ(c.digests_checked, 0);
   ASSERT_EQ(c.notes.size(), 1u);
-  EXPECT_NE(c.notes[0].find("migrates it to version 2"), std::string::npos) << c.notes[0];
+  EXPECT_NE(c.notes[0].find("no job digests, no hand digests"), std::string::npos) << c.notes[0];
+  EXPECT_NE(c.notes[0].find("migrates it to version " + std::to_string(SqliteStore::schema_version)),
+            std::string::npos)
+      << c.notes[0];
 }
 
 }  // namespace

@@ -143,7 +143,8 @@ TEST(StoreFiles, AStoreOfAnotherSchemaVersionIsRefused) {
   const auto file = real_store(dir);
   raw_sql(file, "PRAGMA user_version = 99;");
   for (OpenMode mode : {OpenMode::read_only, OpenMode::read_write, OpenMode::create}) {
-    expect_refused(file, mode, "schema version 99; this graspdb reads versions 1 to 2");
+    expect_refused(file, mode, "schema version 99; this graspdb reads versions 1 to " +
+                                   std::to_string(SqliteStore::schema_version));
   }
 }
 
@@ -152,10 +153,14 @@ TEST(StoreFiles, AStoreMissingATableOrItsMetaVersionIsRefused) {
   const auto file = real_store(dir);
   const auto copy = dir / "copy.sqlite";
   std::filesystem::copy_file(file, copy);
+  const auto no_digests = dir / "no_digests.sqlite";
+  std::filesystem::copy_file(file, no_digests);
   raw_sql(file, "DELETE FROM graspdb_meta WHERE graspdb_meta_key = 'schema_version';");
   expect_refused(file, OpenMode::read_only, "schema_version");
   raw_sql(copy, "PRAGMA foreign_keys = OFF; DROP TABLE alignment;");
   expect_refused(copy, OpenMode::read_only, "alignment");
+  raw_sql(no_digests, "DROP TABLE hand_digest;");
+  expect_refused(no_digests, OpenMode::read_only, "without its table 'hand_digest' (damaged)");
 }
 
 TEST(StoreFiles, AStoreWithoutOneOfItsTriggersIsRefused) {

@@ -182,10 +182,19 @@ inline std::string execute_sql(const std::filesystem::path& file, const std::str
   return message;
 }
 
-/// Turns the (closed) version-2 store `file` into the version-1 store an older graspdb wrote:
-/// no job digests, no triggers.
+/// Turns the (closed) current store `file` into the version-2 store an older graspdb wrote:
+/// no hand digests.
+inline void make_version_two(const std::filesystem::path& file) {
+  ASSERT_EQ(execute_sql(file, "BEGIN; DROP TABLE hand_digest; PRAGMA user_version = 2; "
+                              "UPDATE graspdb_meta SET graspdb_meta_value = '2' WHERE "
+                              "graspdb_meta_key = 'schema_version'; COMMIT;"),
+            "");
+}
+
+/// Turns the (closed) current store `file` into the version-1 store an older graspdb wrote:
+/// no hand digests, no job digests, no triggers.
 inline void make_version_one(const std::filesystem::path& file) {
-  std::string sql = "BEGIN;";
+  std::string sql = "BEGIN; DROP TABLE hand_digest;";
   for (std::string_view trigger : detail::store_trigger_names) {
     sql += "DROP TRIGGER " + std::string(trigger) + ";";
   }

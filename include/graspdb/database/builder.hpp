@@ -16,7 +16,10 @@
 /// - A later run checks that the models directory, its files (names, paths, an FNV-1a digest
 ///   of their bytes) and the settings that shape the grasps (seed, grasps per job, time
 ///   limit, planner options, graspable range) are those of the first run, and throws `Error`
-///   saying which differs otherwise. New hands or scales add their scaled models and jobs.
+///   saying which differs otherwise; likewise each requested hand's digest
+///   (`database/hand_digests.hpp`): a hand changed since its digest was recorded is refused,
+///   naming the hand and both digests, before anything is written. New hands or scales add
+///   their scaled models and jobs; the first run to store jobs for a hand records its digest.
 /// - Then it runs the pending jobs of its shard whose hand and scale are requested
 ///   (`parallel_consume`, `core/parallel.hpp`): `threads` workers plan (`plan_eigengrasp` with
 ///   one thread each: the parallelism is across jobs; with `threads` 1 the calling thread
@@ -47,6 +50,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,6 +58,7 @@
 #include "graspdb/database/detail/build_lock.hpp"
 #include "graspdb/database/detail/build_preparation.hpp"
 #include "graspdb/database/detail/build_run.hpp"
+#include "graspdb/database/hand_digests.hpp"
 #include "graspdb/database/prepared_model.hpp"
 #include "graspdb/database/sqlite_store.hpp"
 #include "graspdb/dataset/model_directory.hpp"
@@ -62,8 +67,9 @@ namespace graspdb {
 
 /// Builds or resumes the database in `store` (see the file comment). Throws `Error` for
 /// invalid options, a store another build is using, a models directory with a problem
-/// (`read_model_directory`, `prepare_model`), a store built with other settings or from
-/// another directory or holding a pending job with grasps, or a job whose planner fails
+/// (`read_model_directory`, `prepare_model`), a store built with other settings, from
+/// another directory or with another hand of a requested hand's name, or holding a pending job
+/// with grasps, or a job whose planner fails
 /// (after the running jobs end; the jobs before it in job order are committed, none after).
 inline BuildSummary build_database(const BuildOptions& options, SqliteStore& store,
                                    BuildObserver& observer) {
@@ -74,6 +80,11 @@ inline BuildSummary build_database(const BuildOptions& options, SqliteStore& sto
   const std::string root = std::filesystem::absolute(options.models).lexically_normal().string();
   const bool first = detail::check_first_run_or_resume(store, options, root);
   detail::check_no_pending_job_has_grasps(store);
+  std::map<std::string, HandDigestRecord> hand_digests;
+  for (const std::string& h : options.hands) {
+    hand_digests[h] = registered_hand_digest(h);
+    check_hand_digest(store, h, hand_digests[h]);
+  }
   // Descriptors are needed for the neighbour table only, on the first run.
   const std::vector<PreparedModel> models =
       detail::prepare_models(files, options.scales, first, options.range, options.threads);
@@ -85,6 +96,7 @@ inline BuildSummary build_database(const BuildOptions& options, SqliteStore& sto
                                  : detail::stored_model_ids(store);
     store.ensure_grasp_source(std::string(eigengrasp_source_name),
                               "graspdb's eigengrasp planner (planner/eigengrasp_planner.hpp)");
+    for (const std::string& h : options.hands) record_hand_digest(store, h, hand_digests.at(h));
     detail::insert_missing_jobs(store, options, models, model_ids);
     transaction.commit();
   }

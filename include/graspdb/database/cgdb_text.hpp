@@ -38,6 +38,9 @@
 ///   build never runs a job twice; grasps without a job, a CGDB's own, are free);
 /// - `graspdb_meta`'s `schema_version`, when present, is one this graspdb reads (1 to the
 ///   store's; the text is the same for all of them).
+///
+/// The `hand_digest` table (schema version 3) is not part of the text: an imported store has
+/// no hand digests, and its next build records those of the hands it builds with.
 
 #include <cstdint>
 #include <filesystem>

@@ -3,7 +3,7 @@
 /// A store's content keyed by names instead of ids (`StoreContent`), and the comparison of
 /// two stores by it: the test that a merge of shard builds equals a single build, and the
 /// basis of `merge_stores`. Models are keyed by name, scaled models by (model name, scale),
-/// hands, sources, distance functions and methods by name, jobs by (model, scale, hand),
+/// hands (and their digests), sources, distance functions and methods by name, jobs by (model, scale, hand),
 /// grasps by (model, scale, hand, source) as a list in id order, neighbours by (model,
 /// function) as a list in distance order, alignments by (model, aligned model, method).
 /// Reads the whole store into memory.
@@ -36,6 +36,7 @@ struct StoreContent {
   std::map<std::string, OriginalModelRecord> models;
   std::map<ScaledKey, ScaledModelRecord> scaled_models;
   std::set<std::string> hands;
+  std::map<std::string, HandDigestRecord> hand_digests;   // hand name -> its recorded digest
   std::map<std::string, std::string> grasp_sources;       // name -> description
   std::map<std::string, std::string> distance_functions;  // name -> description
   std::set<std::string> alignment_methods;
@@ -75,6 +76,11 @@ inline StoreContent read_content(const SqliteStore& store) {
   for (const HandRecord& h : store.hands()) {
     hand_names[h.id] = h.name;
     c.hands.insert(h.name);
+  }
+  for (HandDigestRecord d : store.hand_digests()) {
+    const std::string name = hand_names.at(d.hand_id);
+    d.hand_id = 0;
+    c.hand_digests.emplace(name, d);
   }
   for (const GraspSourceRecord& s : store.grasp_sources()) {
     source_names[s.id] = s.name;
@@ -176,6 +182,7 @@ inline std::string content_difference(const StoreContent& a, const StoreContent&
   if (!(d = map_difference("original_model", a.models, b.models, eq)).empty()) return d;
   if (!(d = map_difference("scaled_model", a.scaled_models, b.scaled_models, eq)).empty()) return d;
   if (a.hands != b.hands) return "hand: the hands differ";
+  if (!(d = map_difference("hand_digest", a.hand_digests, b.hand_digests, eq)).empty()) return d;
   if (!(d = map_difference("grasp_source", a.grasp_sources, b.grasp_sources, eq)).empty()) return d;
   if (!(d = map_difference("distance_function", a.distance_functions, b.distance_functions, eq)).empty()) return d;
   if (a.alignment_methods != b.alignment_methods) return "alignment_method: the methods differ";

@@ -7,7 +7,10 @@
 /// result, with its grasps. The same row in two inputs must agree: a model with another
 /// geometry path, rescale or radius, a job done in both with other grasps, a meta value that
 /// differs, ... is refused with an `Error` "conflicting rows" naming both files and the row,
-/// and nothing is written. Identical duplicates are fine, so re-merging is idempotent.
+/// and nothing is written; so is a hand whose recorded digests differ ("conflicting hands",
+/// naming the hand and both digests: two different hands under one name; a hand recorded in
+/// one input only keeps that digest). Identical duplicates are fine, so re-merging is
+/// idempotent.
 ///
 /// The output's own rows take part like an input's (merging into an existing store), and
 /// the result is rewritten in one transaction with ids renumbered deterministically by
@@ -67,7 +70,7 @@ void merge_row(Map& into, std::map<typename Map::key_type, std::string>& origin,
 // Merges `from` (read from `file`) into `into`.
 struct ContentMerger {
   StoreContent into;
-  std::map<std::string, std::string> model_origin, source_origin, function_origin, meta_origin;
+  std::map<std::string, std::string> model_origin, digest_origin, source_origin, function_origin, meta_origin;
   std::map<StoreContent::ScaledKey, std::string> scaled_origin;
   std::map<StoreContent::JobKey, std::string> job_origin;
   std::map<StoreContent::GraspKey, std::string> grasp_origin;
@@ -79,6 +82,17 @@ struct ContentMerger {
     for (const auto& [k, v] : from.models) merge_row(into.models, model_origin, "original_model", k, v, file, eq);
     for (const auto& [k, v] : from.scaled_models) merge_row(into.scaled_models, scaled_origin, "scaled_model", k, v, file, eq);
     into.hands.insert(from.hands.begin(), from.hands.end());
+    for (const auto& [hand, digest] : from.hand_digests) {
+      const auto [it, fresh] = into.hand_digests.emplace(hand, digest);
+      if (fresh) {
+        digest_origin[hand] = file;
+      } else if (!(it->second == digest)) {
+        throw Error(file, "hand '" + hand + "'",
+                    "conflicting hands: its grasps were planned with hand digest " + digest.digest +
+                        ", those in " + digest_origin.at(hand) + " with " + it->second.digest +
+                        " (two different hands of one name); merge only stores built with the same hand");
+      }
+    }
     for (const auto& [k, v] : from.grasp_sources) merge_row(into.grasp_sources, source_origin, "grasp_source", k, v, file, eq);
     for (const auto& [k, v] : from.distance_functions) merge_row(into.distance_functions, function_origin, "distance_function", k, v, file, eq);
     into.alignment_methods.insert(from.alignment_methods.begin(), from.alignment_methods.end());
@@ -149,6 +163,7 @@ inline void write_content(SqliteStore& store, const StoreContent& content) {
   detail::SqliteAtomic atomic(store.connection());
   store.connection().execute(
       "DELETE FROM grasp; DELETE FROM build_job; DELETE FROM neighbor; DELETE FROM alignment; "
+      "DELETE FROM hand_digest; "
       "DELETE FROM original_model_tag; DELETE FROM scaled_model; DELETE FROM alignment_method; "
       "DELETE FROM distance_function; DELETE FROM grasp_source; DELETE FROM hand; "
       "DELETE FROM original_model; DELETE FROM graspdb_meta WHERE graspdb_meta_key <> 'schema_version';");
@@ -191,6 +206,11 @@ inline void write_content(SqliteStore& store, const StoreContent& content) {
     if (it == map.end()) throw missing(row);
     return it->second;
   };
+  for (const auto& [hand, digest] : content.hand_digests) {
+    HandDigestRecord d = digest;
+    d.hand_id = id_of(hands, hand, "hand_digest " + hand);
+    store.insert_hand_digest(d);
+  }
   next = 1;
   for (const auto& [key, value] : content.jobs) {
     BuildJobRecord j = value;

@@ -68,6 +68,16 @@ struct HandRecord {
   friend bool operator==(const HandRecord&, const HandRecord&) = default;
 };
 
+/// The hand a hand's grasps were planned with (a graspdb `hand_digest` row, schema version 3):
+/// its `hand_digest_text` (16 hex digits, `hand/hand_digest.hpp`) and its number of DOFs.
+struct HandDigestRecord {
+  std::int64_t hand_id = 0;
+  std::string digest;
+  int dofs = 0;
+
+  friend bool operator==(const HandDigestRecord&, const HandDigestRecord&) = default;
+};
+
 /// Where grasps came from (a CGDB `grasp_source` row): EIGENGRASPS, HUMAN, HUMAN_REFINED.
 struct GraspSourceRecord {
   std::int64_t id = 0;

@@ -25,9 +25,11 @@
 /// Versions: schema version 2 keeps a content digest per done job (`build_job_digest`,
 /// `database/job_digest.hpp`) and holds the job rules in triggers (see `store_triggers`: a
 /// pending job has no grasps; a job is marked done before its grasps, in one transaction, and
-/// holds at most the grasps it counts), so no writer stores a job's grasps twice. A version-1
-/// store opens read-only as it is; opened for writing it is migrated in place, in one
-/// transaction (the digests of its done jobs computed from its grasps as they are then).
+/// holds at most the grasps it counts), so no writer stores a job's grasps twice. Version 3
+/// records the digest of each hand its builds used (`hand_digest`, `hand/hand_digest.hpp`).
+/// An older store opens read-only as it is (no hand digests, and for version 1 no job
+/// digests); opened for writing it is migrated in place, in one transaction (the digests of a
+/// version-1 store's done jobs computed from its grasps as they are then).
 ///
 /// Journal: a writable store runs in WAL mode with `synchronous = NORMAL`: a committed
 /// transaction survives the process being killed at any moment (SIGKILL), though not
@@ -202,6 +204,20 @@ class SqliteStore {
   /// The id of the hand `name`, if stored.
   std::optional<std::int64_t> hand_id(std::string_view name) const {
     return find_id(detail::sql::hand_id_by_name, name);
+  }
+
+  /// Records the digest of hand `r.hand_id` (an existing hand without one); throws when the
+  /// hand has a digest already, the digest is not 16 lowercase hex digits or the DOF count is
+  /// not positive.
+  void insert_hand_digest(const HandDigestRecord& r) {
+    const std::string what = "hand digest of hand " + std::to_string(r.hand_id);
+    if (r.digest.size() != 16 ||
+        r.digest.find_first_not_of("0123456789abcdef") != std::string::npos) {
+      throw Error(path().string(), what, "'" + r.digest + "' is not 16 lowercase hex digits");
+    }
+    if (r.dofs < 1) throw Error(path().string(), what, "the DOF count must be positive");
+    detail::SqliteQuery q(*c_, detail::sql::insert_hand_digest);
+    q.bind(r.hand_id).bind(r.digest).bind(static_cast<std::int64_t>(r.dofs)).run();
   }
 
   /// Inserts a grasp source row (name unique).
@@ -461,6 +477,24 @@ class SqliteStore {
     q.bind(id);
     if (!q.step()) return std::nullopt;
     return q.text(0);
+  }
+
+  /// Every recorded hand digest, by hand id (none in a store older than version 3).
+  std::vector<HandDigestRecord> hand_digests() const {
+    std::vector<HandDigestRecord> out;
+    if (file_schema_version() < 3) return out;
+    detail::SqliteQuery q(*c_, detail::sql::hand_digests);
+    while (q.step()) out.push_back(read_hand_digest(q));
+    return out;
+  }
+
+  /// The digest recorded for hand `hand_id`, if any.
+  std::optional<HandDigestRecord> hand_digest(std::int64_t hand_id) const {
+    if (file_schema_version() < 3) return std::nullopt;
+    detail::SqliteQuery q(*c_, detail::sql::hand_digest_of);
+    q.bind(hand_id);
+    if (!q.step()) return std::nullopt;
+    return read_hand_digest(q);
   }
 
   /// Every grasp source, by id.
@@ -731,6 +765,10 @@ class SqliteStore {
     r.original_model_id = q.integer(3);
     r.approximate_radius = q.real(4);
     return r;
+  }
+
+  static HandDigestRecord read_hand_digest(const detail::SqliteQuery& q) {
+    return {q.integer(0), q.text(1), static_cast<int>(q.integer(2))};
   }
 
   static NeighbourRecord read_neighbour(const detail::SqliteQuery& q) {

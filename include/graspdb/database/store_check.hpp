@@ -5,12 +5,14 @@
 ///
 /// - integrity: SQLite's `PRAGMA integrity_check` (pages, b-trees, index contents) and
 ///   `PRAGMA foreign_key_check`;
-/// - schema: every table's columns, the indexes and (version 2) the triggers are those this
-///   graspdb creates, nothing else is there, and the meta schema version is the file's;
+/// - schema: every table's columns, the indexes and (version 2 on) the triggers are those this
+///   graspdb creates for the file's version, nothing else is there, and the meta schema
+///   version is the file's;
 /// - rows: every array column parses with its length (poses 12 values, positions the CGDB's
 ///   `{0,x,y,z,qw,qx,qy,qz}`, joints `{5,...}`, contacts of one count across their columns),
 ///   the reals are finite, a grasp's CGDB position columns agree with its pose matrices, a
-///   model's tag rows are its tags, and with build settings stored each job's seed is the one
+///   model's tag rows are its tags, a recorded hand digest is 16 hex digits with the DOF count
+///   of the hand's grasps, and with build settings stored each job's seed is the one
 ///   `job_seed` derives from them;
 /// - jobs: a pending job has no grasps, a done job exactly the grasps it counts, and (version
 ///   2) each done job's digest (`database/job_digest.hpp`) equals the digest of its grasps as
@@ -163,7 +165,12 @@ inline void check_schema(SqliteConnection& c, int version, ProblemList& problems
   } else {
     expected.execute("ALTER TABLE build_job DROP COLUMN build_job_digest");
   }
-  for (std::string_view table : store_tables) {
+  std::vector<std::string_view> tables(store_tables.begin(), store_tables.end());
+  if (version >= 3) {
+    expected.execute(hand_digest_schema);
+    tables.push_back("hand_digest");
+  }
+  for (std::string_view table : tables) {
     const auto want = table_columns(expected, table);
     const auto have = table_columns(c, table);
     if (want != have) {
@@ -292,6 +299,34 @@ inline void check_model_rows(SqliteConnection& c, ProblemList& problems) {
   }
 }
 
+/// Each recorded hand digest is 16 lowercase hex digits with a positive DOF count, the DOF
+/// count of the hand's first stored grasp.
+inline void check_hand_digest_rows(SqliteConnection& c, ProblemList& problems) {
+  CheckQuery q(c, "SELECT d.hand_id, d.hand_digest, d.hand_digest_dofs, (SELECT g.grasp_pregrasp_joints "
+                  "FROM grasp g WHERE g.hand_id = d.hand_id ORDER BY g.grasp_id LIMIT 1), (SELECT "
+                  "min(g.grasp_id) FROM grasp g WHERE g.hand_id = d.hand_id) FROM hand_digest d "
+                  "ORDER BY d.hand_id");
+  while (q.step()) {
+    const std::int64_t id = q.integer(0);
+    const std::string digest = q.text(1);
+    if (digest.size() != 16 || digest.find_first_not_of("0123456789abcdef") != std::string::npos) {
+      problems.add("row", "hand_digest", id, "hand_digest", "not 16 lowercase hex digits: " + quoted_excerpt(digest));
+    }
+    const std::int64_t dofs = q.integer(2);
+    if (dofs < 1) {
+      problems.add("row", "hand_digest", id, "hand_digest_dofs", "not a positive DOF count: " + quoted_excerpt(q.text(2)));
+      continue;
+    }
+    if (q.type(3) == SQLITE_NULL) continue;
+    const auto joints = parse_brace(q.text(3), pose_dof_code);
+    if (joints && static_cast<std::int64_t>(joints->size()) != dofs) {
+      problems.add("row", "hand_digest", id, "hand_digest_dofs",
+                   "records " + std::to_string(dofs) + " DOFs, but grasp " + std::to_string(q.integer(4)) +
+                       " of the hand has " + std::to_string(joints->size()));
+    }
+  }
+}
+
 inline void check_jobs(const SqliteStore& store, SqliteConnection& c, StoreCheck& out,
                        ProblemList& problems) {
   const std::optional<std::string> seed_text = store.meta("build.seed");
@@ -359,7 +394,8 @@ inline StoreCheck check_store(const SqliteStore& store, std::size_t max_problems
   out.schema_version = store.file_schema_version();
   if (out.schema_version < SqliteStore::schema_version) {
     out.notes.push_back("schema version " + std::to_string(out.schema_version) +
-                        ": no job digests; a writing command (graspdb build) migrates it to version " +
+                        (out.schema_version < 2 ? ": no job digests, no hand digests" : ": no hand digests") +
+                        "; a writing command (graspdb build) migrates it to version " +
                         std::to_string(SqliteStore::schema_version));
   }
   const auto guarded = [&](const char* check, auto&& body) {
@@ -383,6 +419,7 @@ inline StoreCheck check_store(const SqliteStore& store, std::size_t max_problems
   guarded("row", [&] {
     detail::check_grasp_rows(c, out, problems);
     detail::check_model_rows(c, problems);
+    if (out.schema_version >= 3) detail::check_hand_digest_rows(c, problems);
   });
   guarded("job", [&] { detail::check_jobs(store, c, out, problems); });
   return out;

@@ -198,8 +198,9 @@ inline void parse_row(std::string_view table, const TextFields& row, ParsedCgdbT
   } else if (table == "graspdb_meta") {
     if (const auto p = meta_problem(row.text(0), row.text(1))) row.fail_named(p->column, p->reason);
     if (row.text(0) == "schema_version") {
-      // Every store version so far exports the same text (the store derives what later
-      // versions add, such as the job digests), so any of them imports.
+      // Every store version so far exports the same text (the store derives the job digests
+      // version 2 adds; version 3's hand digests are not in the text, and an imported store
+      // records its hands' digests at its next build), so any of them imports.
       const auto version = parse_int64(row.text(1));
       if (!version || *version < 1 || *version > store_schema_version) {
         row.fail(1, "schema version " + row.quoted(1) + "; this graspdb reads versions 1 to " +

@@ -33,9 +33,9 @@ namespace graspdb::detail {
 
 /// The schema version (`PRAGMA user_version` and `graspdb_meta.schema_version`). Version 2
 /// adds `build_job_digest` and the triggers that keep a job's grasps stored once
-/// (`store_triggers`); a version-1 store opens read-only as it is and is migrated in place
-/// when opened for writing.
-inline constexpr int store_schema_version = 2;
+/// (`store_triggers`); version 3 the `hand_digest` table (`hand_digest_schema`). An older
+/// store opens read-only as it is and is migrated in place when opened for writing.
+inline constexpr int store_schema_version = 3;
 /// The oldest schema version this graspdb opens.
 inline constexpr int oldest_store_schema_version = 1;
 /// `PRAGMA application_id` of a graspdb store: "GRDB".
@@ -135,6 +135,18 @@ CREATE TABLE build_job (
 CREATE INDEX build_job_by_status ON build_job(build_job_status, build_job_id);
 )sql";
 
+/// Version 3's table: per hand, the digest of the hand its grasps were planned with
+/// (`hand/hand_digest.hpp`, 16 hex digits) and its number of DOFs, recorded when a build first
+/// stores jobs for the hand, so that a build resumed with a changed hand of the same name is
+/// refused (`database/hand_digests.hpp`). A hand without a row (a CGDB's, an import's) has
+/// none recorded yet.
+inline constexpr const char* hand_digest_schema = R"sql(
+CREATE TABLE hand_digest (
+  hand_id INTEGER PRIMARY KEY REFERENCES hand(hand_id),
+  hand_digest TEXT NOT NULL,
+  hand_digest_dofs INTEGER NOT NULL);
+)sql";
+
 /// The schema's guarantees on a job's grasps (the grasps of its scaled model and hand, any
 /// source), held by SQLite whoever writes the file:
 /// - a pending job has no grasps: a grasp is refused while its job is pending, a pending job
@@ -190,7 +202,7 @@ inline constexpr std::array<std::string_view, 9> store_trigger_names{
     "build_job_keeps_its_key", "build_job_pending_without_grasps", "build_job_reopened",
     "grasp_beyond_its_job",  "grasp_keeps_its_job",      "grasp_of_a_pending_job"};
 
-/// The tables a graspdb store has (anything else makes a file foreign).
+/// The tables every graspdb store has, of any version (`hand_digest` from version 3 on).
 inline constexpr std::array<std::string_view, 12> store_tables{
     "alignment",     "alignment_method", "build_job",         "distance_function",
     "grasp",         "grasp_source",     "graspdb_meta",      "hand",
@@ -212,6 +224,12 @@ inline constexpr const char* insert_scaled_model =
 inline constexpr const char* insert_hand = "INSERT INTO hand (hand_id, hand_name) VALUES (?,?)";
 inline constexpr const char* hand_id_by_name = "SELECT hand_id FROM hand WHERE hand_name = ?";
 inline constexpr const char* hand_name_by_id = "SELECT hand_name FROM hand WHERE hand_id = ?";
+inline constexpr const char* insert_hand_digest =
+    "INSERT INTO hand_digest (hand_id, hand_digest, hand_digest_dofs) VALUES (?,?,?)";
+inline constexpr const char* hand_digests =
+    "SELECT hand_id, hand_digest, hand_digest_dofs FROM hand_digest ORDER BY hand_id";
+inline constexpr const char* hand_digest_of =
+    "SELECT hand_id, hand_digest, hand_digest_dofs FROM hand_digest WHERE hand_id = ?";
 inline constexpr const char* insert_grasp_source =
     "INSERT INTO grasp_source (grasp_source_id, grasp_source_name, grasp_source_description) "
     "VALUES (?,?,?)";
@@ -520,6 +538,7 @@ inline void create_schema_if_empty(SqliteConnection& c) {
       query_integer(c, "PRAGMA application_id") == 0 && query_integer(c, "PRAGMA user_version") == 0) {
     c.execute(store_schema);
     c.execute(store_triggers);
+    c.execute(hand_digest_schema);
     c.execute("PRAGMA application_id = " + std::to_string(store_application_id));
     c.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
     c.execute("INSERT INTO graspdb_meta VALUES ('schema_version', '" +
@@ -565,15 +584,20 @@ inline std::size_t fill_job_digests(SqliteConnection& c) {
   return jobs.size();
 }
 
-/// Migrates a version-1 store to version 2 in one transaction (looking again inside it, so
-/// two processes migrating at once do it once): adds `build_job_digest`, the triggers, and
-/// the digests of the done jobs as their grasps are stored now.
+/// Migrates an older store to the current version in one transaction (looking again inside
+/// it, so two processes migrating at once do it once): from version 1, adds
+/// `build_job_digest`, the triggers, and the digests of the done jobs as their grasps are
+/// stored now; from version 2 (and 1), adds the empty `hand_digest` table.
 inline void migrate_store(SqliteConnection& c) {
   SqliteAtomic atomic(c);
-  if (query_integer(c, "PRAGMA user_version") == 1) {
-    c.execute("ALTER TABLE build_job ADD COLUMN build_job_digest TEXT");
-    c.execute(store_triggers);
-    fill_job_digests(c);
+  const std::int64_t version = query_integer(c, "PRAGMA user_version");
+  if (version < store_schema_version) {
+    if (version < 2) {
+      c.execute("ALTER TABLE build_job ADD COLUMN build_job_digest TEXT");
+      c.execute(store_triggers);
+      fill_job_digests(c);
+    }
+    c.execute(hand_digest_schema);
     c.execute("UPDATE graspdb_meta SET graspdb_meta_value = '" + std::to_string(store_schema_version) +
               "' WHERE graspdb_meta_key = 'schema_version'");
     c.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
@@ -662,7 +686,9 @@ inline std::unique_ptr<SqliteConnection> open_store_connection(const std::filesy
                                          std::to_string(oldest_store_schema_version) + " to " +
                                          std::to_string(store_schema_version));
     }
-    for (std::string_view table : store_tables) {
+    std::vector<std::string_view> required(store_tables.begin(), store_tables.end());
+    if (version >= 3) required.push_back("hand_digest");
+    for (std::string_view table : required) {
       if (std::find(tables.begin(), tables.end(), table) == tables.end()) {
         throw Error(file.string(), "", "graspdb store without its table '" + std::string(table) +
                                            "' (damaged)");
@@ -677,7 +703,7 @@ inline std::unique_ptr<SqliteConnection> open_store_connection(const std::filesy
                         " (PRAGMA user_version)");
       }
     }
-    if (version == store_schema_version) {
+    if (version >= 2) {
       std::vector<std::string> triggers;
       {
         SqliteQuery q(*c, "SELECT name FROM sqlite_master WHERE type = 'trigger'");
