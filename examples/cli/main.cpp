@@ -74,7 +74,8 @@ constexpr Subcommand subcommands[] = {
      "The 3D Zernike descriptor of a mesh (121 values at order 20).", graspdb::cli::run_descriptor},
     {"stats", "stats --db FILE [--json]",
      "A database's models, scaled models, hands and grasps per hand (the paper's Table I), "
-     "jobs done and pending; exit 1 with a warning when SQLite finds the file damaged.",
+     "jobs done and pending, each hand's recorded digest (marked when this graspdb does not "
+     "know the hand or its hand changed); exit 1 with a warning when SQLite finds the file damaged.",
      graspdb::cli::run_stats},
     {"check", "check --db FILE [--json]",
      "Checks a database against everything it promises: SQLite's integrity check, the schema, "

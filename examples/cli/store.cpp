@@ -1,5 +1,7 @@
 // The database subcommands over a store file:
-//   graspdb stats --db FILE [--json]          the paper's Table I and the build's progress
+//   graspdb stats --db FILE [--json]          the paper's Table I and the build's progress, every
+//                                             hand of the store with its recorded digest (marked
+//                                             when this graspdb does not know it or it changed)
 //                                             (exit 1 with a warning when SQLite finds damage)
 //   graspdb export --db FILE --out DIR        CGDB flat text (millimetres, w x y z)
 //   graspdb import DIR --db FILE              CGDB flat text into a new (empty) store, all or nothing
@@ -45,8 +47,10 @@ int run_stats(const Words& words) {
                                                    " finding(s) of SQLite's quick_check; graspdb check --db " +
                                                    db.string() + " lists every problem)";
   SqliteStore::Counts c;
+  std::vector<StoredHand> hands;
   try {
     c = store.counts();
+    hands = stored_hands(store, c);
   } catch (const Error&) {
     if (damage.empty()) throw;
     throw Error(db.string(), "", "damaged: " + damage.front() + "; graspdb check --db " +
@@ -60,10 +64,11 @@ int run_stats(const Words& words) {
     for (const std::string& line : damage) json.value(line);
     json.end_array();
     counts_json(json, c);
+    stored_hands_json(json, hands);
     json.end_object();
     std::printf("%s\n", json.str().c_str());
   } else {
-    print_counts(c, db.string());
+    print_counts(c, db.string(), hands);
   }
   if (damage.empty()) return 0;
   std::fprintf(stderr, "graspdb stats: warning: %s\n", damaged.c_str());

@@ -243,7 +243,7 @@ set_tests_properties(cli.store_clean PROPERTIES LABELS cli FIXTURES_SETUP cli_st
 graspdb_cli_test(import_dump 0 ARGS import ${cgdb} --db ${store}.sqlite --json STDOUT "\"rows\":39")
 set_tests_properties(cli.import_dump PROPERTIES FIXTURES_REQUIRED cli_store_clean FIXTURES_SETUP cli_store)
 graspdb_cli_test(stats_json 0 ARGS stats --db ${store}.sqlite --json
-  STDOUT "\"original_models\":2,\"scaled_models\":4,\"hands\":\\[\"barrett-rubber\",\"human\"\\],\"grasps\":14,\"grasps_per_hand\":{\"barrett-rubber\":8,\"human\":6},\"jobs_done\":7,\"jobs_pending\":1,\"job_seconds\":[0-9.]+}")
+  STDOUT "\"original_models\":2,\"scaled_models\":4,\"hands\":\\[\"barrett-rubber\",\"human\"\\],\"grasps\":14,\"grasps_per_hand\":{\"barrett-rubber\":8,\"human\":6},\"jobs_done\":7,\"jobs_pending\":1,\"job_seconds\":[0-9.]+,\"hand_records\":\\[{\"name\":\"barrett-rubber\",\"grasps\":8,\"known\":true,\"status\":\"unrecorded\",\"digest_now\":\"[0-9a-f]+\"},{\"name\":\"human\",\"grasps\":6,")
 graspdb_cli_test(stats_table 0 ARGS stats --db ${store}.sqlite STDOUT "grasps \\(total\\) +14.*7 done, 1 pending")
 graspdb_cli_test(import_into_filled_store 1 ARGS import ${cgdb} --db ${store}.sqlite STDERR "needs an empty store")
 graspdb_cli_test(export_dump 0 ARGS export --db ${store}.sqlite --out ${store}-text --json
@@ -259,6 +259,21 @@ foreach(table grasp original_model scaled_model build_job neighbor alignment han
            COMMAND ${CMAKE_COMMAND} -E compare_files ${store}-text/${table}.txt ${cgdb}/${table}.txt)
   set_tests_properties(cli.export_reproduces_${table} PROPERTIES LABELS cli FIXTURES_REQUIRED cli_store_text)
 endforeach()
+# A hand this graspdb does not know (hand 2 renamed in a copy of the dump) is still listed,
+# with its counts from the store, and marked unknown.
+add_test(NAME cli.unknown_hand_dump
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${cgdb} -DDEST=${store}-unknown-hand-text -DNAME=my-urdf-hand
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/unknown_hand_dump.cmake)
+add_test(NAME cli.unknown_hand_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${store}-unknown-hand.sqlite)
+set_tests_properties(cli.unknown_hand_dump cli.unknown_hand_clean PROPERTIES LABELS cli FIXTURES_SETUP cli_unknown_hand_text)
+graspdb_cli_test(import_unknown_hand 0 ARGS import ${store}-unknown-hand-text --db ${store}-unknown-hand.sqlite)
+set_tests_properties(cli.import_unknown_hand PROPERTIES FIXTURES_REQUIRED cli_unknown_hand_text
+  FIXTURES_SETUP cli_unknown_hand)
+graspdb_cli_test(stats_unknown_hand_json 0 ARGS stats --db ${store}-unknown-hand.sqlite --json
+  STDOUT "\"hands\":\\[\"barrett-rubber\",\"my-urdf-hand\"\\],\"grasps\":14,\"grasps_per_hand\":{\"barrett-rubber\":8,\"my-urdf-hand\":6},.*{\"name\":\"my-urdf-hand\",\"grasps\":6,\"known\":false,\"status\":\"unknown\"}\\]}")
+graspdb_cli_test(stats_unknown_hand_table 0 ARGS stats --db ${store}-unknown-hand.sqlite
+  STDOUT "grasps barrett-rubber +8  \\(no digest recorded\\)\n    grasps my-urdf-hand +6  \\(unknown to this graspdb\\)\n")
+set_tests_properties(cli.stats_unknown_hand_json cli.stats_unknown_hand_table PROPERTIES FIXTURES_REQUIRED cli_unknown_hand)
 graspdb_cli_test(stats_missing_db 1 ARGS stats --db ${store}-absent.sqlite STDERR "absent.sqlite: no such file")
 graspdb_cli_test(stats_not_sqlite 1 ARGS stats --db ${cgdb}/hand.txt STDERR "hand.txt: not an SQLite database")
 graspdb_cli_test(stats_no_db 2 ARGS stats STDERR "missing --db")

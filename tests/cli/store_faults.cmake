@@ -29,12 +29,20 @@ endif()
 
 graspdb_cli_test(help_check 0 ARGS check --help STDOUT "^usage: graspdb check --db FILE \\[--json\\]\n\n[A-Z]")
 graspdb_cli_test(check_sound 0 ARGS check --db ${plan_db}
-  STDOUT "plan.sqlite: ok \\(schema version 2; 8 grasps, 4 jobs, 4 digests checked\\)\n$")
+  STDOUT "plan.sqlite: ok \\(schema version 3; 8 grasps, 4 jobs, 4 digests checked\\)\n$")
 graspdb_cli_test(check_json 0 ARGS check --db ${plan_db} --json
-  STDOUT "\"ok\":true,\"schema_version\":2,\"grasps\":8,\"jobs\":4,\"digests_checked\":4,\"notes\":\\[\\],\"problems\":\\[\\],\"truncated\":false}")
+  STDOUT "\"ok\":true,\"schema_version\":3,\"grasps\":8,\"jobs\":4,\"digests_checked\":4,\"notes\":\\[\\],\"problems\":\\[\\],\"truncated\":false}")
 graspdb_cli_test(stats_sound_json 0 ARGS stats --db ${plan_db} --json
   STDOUT "\"damaged\":false,\"damage\":\\[\\],\"original_models\":4,")
-set_tests_properties(cli.check_sound cli.check_json cli.stats_sound_json PROPERTIES FIXTURES_REQUIRED cli_plan_db)
+# The build recorded its hand's digest, this graspdb's own.
+graspdb_cli_test(stats_hand_current 0 ARGS stats --db ${plan_db} --json
+  STDOUT "\"hand_records\":\\[{\"name\":\"barrett-rubber\",\"grasps\":8,\"known\":true,\"status\":\"current\",\"digest\":\"[0-9a-f]+\",\"dofs\":4,\"digest_now\":\"[0-9a-f]+\"}\\]}")
+graspdb_cli_same_values(stats_hand_digest_is_the_hands PAIRS "hand_records.0.digest=hand_records.0.digest_now"
+  ARGS stats --db ${plan_db} --json)
+graspdb_cli_test(stats_hand_current_table 0 ARGS stats --db ${plan_db}
+  STDOUT "\n    grasps barrett-rubber +8  digest [0-9a-f]+\n")
+set_tests_properties(cli.check_sound cli.check_json cli.stats_sound_json cli.stats_hand_current
+  cli.stats_hand_digest_is_the_hands cli.stats_hand_current_table PROPERTIES FIXTURES_REQUIRED cli_plan_db)
 graspdb_cli_test(check_not_sqlite 1 ARGS check --db ${data}/cube.off STDERR "cube.off: not an SQLite database")
 graspdb_cli_test(check_no_db 2 ARGS check STDERR "missing --db")
 
