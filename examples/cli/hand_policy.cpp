@@ -20,7 +20,7 @@
 
 #if GRASPDB_CLI_HAS_URDFDOM
 #include "hand_policy_config_json.hpp"
-#include "graspdb/core/detail/fnv1a.hpp"
+#include "graspdb/core/fnv1a.hpp"
 #include "graspdb/core/file_bytes.hpp"
 #include "graspdb/hand/registry.hpp"
 #include "graspdb/hand/urdf/hand_policy_source.hpp"
@@ -33,9 +33,9 @@ namespace graspdb::cli {
 
 namespace {
 
-std::uint64_t file_digest(const std::filesystem::path& path, std::uint64_t hash = graspdb::detail::fnv1a_offset_basis) {
+std::uint64_t file_digest(const std::filesystem::path& path, std::uint64_t hash = graspdb::fnv1a_offset_basis) {
   const std::vector<char> bytes = read_file_bytes(path);
-  return graspdb::detail::fnv1a(std::string_view(bytes.data(), bytes.size()), hash);
+  return graspdb::fnv1a(std::string_view(bytes.data(), bytes.size()), hash);
 }
 
 /// A path for a Makefile rule: spaces, '#' and '$' escaped.
@@ -91,12 +91,12 @@ int run_hand_policy(const Words& words) {
   }
   id.provenance.push_back("From " + urdf.filename().string() + " (FNV-1a 64 of it and its " +
                           std::to_string(inputs.size() - 1) + " collision meshes: " +
-                          graspdb::detail::hex64(hand_digest) + ")");
+                          graspdb::hex64(hand_digest) + ")");
   if (const auto config_path = args.value("--config")) {
     config = read_hand_policy_config(*config_path);
     inputs.push_back(*config_path);
     id.provenance.push_back("with " + std::filesystem::path(*config_path).filename().string() +
-                            " (FNV-1a 64: " + graspdb::detail::hex64(file_digest(*config_path)) + ").");
+                            " (FNV-1a 64: " + graspdb::hex64(file_digest(*config_path)) + ").");
   } else {
     id.provenance.push_back("with every setting at its default (no HAND.json).");
   }

@@ -132,15 +132,15 @@ TEST(HandDigest, StreamOfATinyHandIsTheDocumentedOne) {
   w.reals({0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0});
   // Chain: translation, rotation, rpy, axis-angle.
   w.reals({0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0});
-  // Palm: a sphere of radius 0.02, no margin, at the identity.
-  w.text("palm").integer(-1).integer(-1).integer(0).real(0.5).integer(0).integer(1);
+  // Palm: counts in a grasp; a sphere of radius 0.02, no margin, at the identity.
+  w.text("palm").integer(-1).integer(-1).integer(0).real(0.5).integer(0).integer(1).integer(1);
   w.integer(0).real(0.02).real(0.0).reals({1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0});
   // Finger: a box with a 1 mm margin, 20 mm up.
-  w.text("finger").integer(0).integer(0).integer(0).real(0.5).integer(1).integer(1);
+  w.text("finger").integer(0).integer(0).integer(0).real(0.5).integer(1).integer(1).integer(1);
   w.integer(1).reals({0.01, 0.005, 0.02}).real(0.001);
   w.reals({1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.02});
-  // Basis, origin, approach frame.
-  w.real(1.0).real(0.0).reals({1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0});
+  // Basis, origin, the amplitude range (the reach over the DOF's [0, 1.5]), approach frame.
+  w.real(1.0).real(0.0).reals({0.0, 1.5}).reals({1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0});
   // Contact model, no soft model, the fingertip.
   w.text("point").integer(8).integer(0).reals({0.0, 0.0, 0.0});
 

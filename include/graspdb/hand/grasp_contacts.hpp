@@ -94,7 +94,8 @@ struct ContactSearchOptions {
 };
 
 /// Replaces `scratch.contacts` by the contacts of the links at their poses in
-/// `scratch.world_links` (set by `place_links` or a motion), link by link in link order.
+/// `scratch.world_links` (set by `place_links` or a motion), link by link in link order; links
+/// whose contacts do not count in a grasp (`LinkSpec::counts_in_grasp`) have none.
 template <HandModel H>
 void find_grasp_contacts(const Hand<H>& hand, const Object& object, HandScratch<H>& scratch,
                          const ContactSearchOptions& options = {}) {
@@ -102,6 +103,7 @@ void find_grasp_contacts(const Hand<H>& hand, const Object& object, HandScratch<
   const double merge2 = options.merge_distance * options.merge_distance;
   const Aabb object_box = object.tree().bounds().inflated(options.threshold);
   for (int k = 0; k < Hand<H>::link_count; ++k) {
+    if (!hand.link(k).counts_in_grasp) continue;
     scratch.link_contacts.clear();
     const auto [first, last] = hand.link_shapes(k);
     for (int s = first; s < last; ++s) {

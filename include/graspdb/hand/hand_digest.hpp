@@ -6,9 +6,10 @@
 ///
 /// Covered: the sizes (DOFs, eigengrasps, joints, links, chains); every field of the DOF,
 /// joint and chain tables (names included); every link's name, chain, joint, contact kind,
-/// friction, `collides_with_palm` and shapes (kind, every parameter, margin, offset pose);
-/// the eigengrasp basis and origin and the approach frame as `Hand` holds them (the basis'
-/// columns normalised, the origin clamped into the limits); the names and wrench counts of
+/// friction, `collides_with_palm`, `counts_in_grasp` and shapes (kind, every parameter,
+/// margin, offset pose); the eigengrasp basis, origin and amplitude ranges and the approach
+/// frame as `Hand` holds them (the basis' columns normalised, the origin clamped into the
+/// limits); the names and wrench counts of
 /// the contact model and of the soft contact model, if any; every chain's fingertip point.
 /// Not covered: the hand's registry `name` (the database keys the digest by it).
 ///
@@ -25,14 +26,14 @@
 /// - per joint: chain, dof, ratio, offset, d, a, alpha, lower, upper, kind (revolute 0,
 ///   prismatic 1, fixed 2), name, origin xyz, origin rpy, axis;
 /// - per chain: translation, rotation (row-major), rpy, axis-angle axis, angle;
-/// - per link: name, chain, joint, contact (point 0, soft 1), mu, collides_with_palm, the
-///   number of shapes, then per shape its kind (sphere 0, box 1, capsule 2, cylinder 3,
+/// - per link: name, chain, joint, contact (point 0, soft 1), mu, collides_with_palm,
+///   counts_in_grasp, the number of shapes, then per shape its kind (sphere 0, box 1, capsule 2, cylinder 3,
 ///   convex polytope 4), its parameters (sphere: radius; box: half extents x y z; capsule:
 ///   radius, half length; cylinder: radius, half height; polytope: the number of hull
 ///   vertices kept, then each vertex x y z), its margin, and its offset pose as the 3 x 4
 ///   matrix [R | t] row by row;
-/// - the eigengrasp basis row by row, the eigengrasp origin, the approach frame [R | t] row by
-///   row;
+/// - the eigengrasp basis row by row, the eigengrasp origin, each eigengrasp's amplitude range
+///   (lower, upper), the approach frame [R | t] row by row;
 /// - the contact model's name and wrench count; 1, name and wrench count of the soft contact
 ///   model, or 0 without one;
 /// - per chain, its fingertip point x y z (the tip link's origin for a hand without
@@ -157,6 +158,7 @@ std::string hand_digest_stream(const Hand<H>& hand) {
     out.integer(static_cast<std::int64_t>(link.contact));
     out.real(link.mu);
     out.integer(link.collides_with_palm ? 1 : 0);
+    out.integer(link.counts_in_grasp ? 1 : 0);
     out.integer(static_cast<std::int64_t>(link.shapes.size()));
     for (const PlacedShape& s : link.shapes) out.shape(s);
   }
@@ -164,6 +166,10 @@ std::string hand_digest_stream(const Hand<H>& hand) {
     for (int c = 0; c < Model::eigengrasp_dim; ++c) out.real(hand.eigengrasp_basis()(r, c));
   }
   for (int r = 0; r < Model::dof; ++r) out.real(hand.eigengrasp_origin()[r]);
+  for (int e = 0; e < Model::eigengrasp_dim; ++e) {
+    out.real(hand.amplitude_range(e).lower);
+    out.real(hand.amplitude_range(e).upper);
+  }
   out.pose(hand.approach_frame());
   out.text(H::contact_model::name);
   out.integer(static_cast<std::int64_t>(H::contact_model::wrench_count));
