@@ -19,7 +19,7 @@ const std::string generator_dir = GRASPDB_TEST_DATA_DIR "/urdf/generator/";
 
 UrdfHand gripper() { return read_urdf_hand(generator_dir + "gripper.urdf"); }
 
-std::size_t link_named(const UrdfHand& hand, const std::string& name) {
+std::size_t gripper_link(const UrdfHand& hand, const std::string& name) {
   for (std::size_t l = 0; l < hand.links.size(); ++l) {
     if (hand.links[l].name == name) return l;
   }
@@ -45,15 +45,15 @@ TEST(UrdfHandLayout, FoldsFixedLinksIntoTheirHostsAndTheRootIntoThePalm) {
   // the right finger.
   ASSERT_EQ(layout.bodies.size(), 4u);
   const UrdfBody& palm = layout.bodies[0];
-  EXPECT_EQ(palm.link, link_named(hand, "palm"));
+  EXPECT_EQ(palm.link, gripper_link(hand, "palm"));
   EXPECT_EQ(palm.links.size(), 3u);
-  EXPECT_EQ(layout.body_of_link[link_named(hand, "root")], 0u);
-  EXPECT_EQ(layout.body_of_link[link_named(hand, "plate")], 0u);
-  EXPECT_EQ(layout.body_of_link[link_named(hand, "left_pad")], layout.body_of_link[link_named(hand, "left_finger")]);
+  EXPECT_EQ(layout.body_of_link[gripper_link(hand, "root")], 0u);
+  EXPECT_EQ(layout.body_of_link[gripper_link(hand, "plate")], 0u);
+  EXPECT_EQ(layout.body_of_link[gripper_link(hand, "left_pad")], layout.body_of_link[gripper_link(hand, "left_finger")]);
   // The root sits below the palm by the inverse of its fixed joint: 10 mm down, turned back.
   for (std::size_t i = 0; i < palm.links.size(); ++i) {
-    if (palm.links[i] != link_named(hand, "root")) continue;
-    const Pose root_to_palm = hand.joints[link_named(hand, "palm") - 1].origin;
+    if (palm.links[i] != gripper_link(hand, "root")) continue;
+    const Pose root_to_palm = hand.joints[gripper_link(hand, "palm") - 1].origin;
     EXPECT_LT((palm.link_poses[i].matrix() - root_to_palm.inverse().matrix()).norm(), 1e-15);
   }
   // Two chains: left (turn, slide), right (slide).
