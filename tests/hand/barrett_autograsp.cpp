@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <variant>
 #include <vector>
 
 #include "graspdb/geometry/object.hpp"
@@ -218,14 +220,23 @@ TEST(BarrettMotion, BackOffFreesThePalmByTheDepthItWasPushedIn) {
   const Hand<Rubber3> hand;
   HandScratch<Rubber3> scratch;
   const Object table(transformed(make_box(Vec3(0.6, 0.6, 0.02)), Pose(Eigen::Translation3d(0, 0, -0.01))), "table");
+  // The palm's highest point, the top of the thumb's hinge (the URDF's prism of radius 16 mm,
+  // 1 um added, about an axis 1.4 mm below the working surface), from the shapes' supports.
+  double palm_top = -1e9;
+  for (int s = hand.link_shapes(0).first; s < hand.link_shapes(0).second; ++s) {
+    const PlacedShape& p = hand.shapes()[static_cast<std::size_t>(s)];
+    const Vec3 up = p.offset.linear().transpose() * Vec3::UnitZ();
+    palm_top = std::max(palm_top, std::visit([&](const auto& shape) { return (p.offset * shape.support(up)).z(); }, p.shape));
+  }
+  EXPECT_NEAR(palm_top, 0.016001 - 0.0014, 1e-12);
   // The palm's working surface 5 mm into the table, fingers raised out of the way.
   const auto start = HandState<Rubber3>::at(hand, test::approach_pose(Vec3(0, 0, -0.005), -Vec3::UnitZ()),
                                             Hand<Rubber3>::Dofs(0.0, 0.0, 0.0, 0.0));
   ASSERT_TRUE(in_collision(hand, start, table, scratch, {true, false}));
   const auto r = back_off_until_free(hand, start, table, 0.1, scratch, {true, false});
   ASSERT_TRUE(r.free);
-  EXPECT_NEAR(r.distance, 0.005, 5e-5 + 1e-9);
-  EXPECT_GE(r.distance, 0.005);
+  EXPECT_NEAR(r.distance, 0.005 + palm_top, 5e-5 + 1e-9);
+  EXPECT_GE(r.distance, 0.005 + palm_top);
   EXPECT_FALSE(in_collision(hand, r.state, table, scratch, {true, false}));
 }
 
@@ -295,12 +306,14 @@ namespace graspdb {
 namespace {
 
 TEST(GraspContacts, APalmFlatOnABoxPushesStraightDownAndAloneIsNoClosure) {
-  // The palm's working face 0.05 mm above a box top: every contact, rim edges included,
-  // pushes along -z, and the coplanar set is reduced to the corners of its hull.
+  // The palm's pad (its top face 2.6 mm above the working surface, 76 x 46 mm about the
+  // palm centre) 0.05 mm above the top of a box that fits within it, clear of the knuckles and
+  // the thumb's boss and hinge: every contact, rim edges included, pushes along -z, and the
+  // coplanar set is reduced to the corners of its hull.
   const Hand<Barrett<Rubber>> hand;
   HandScratch<Barrett<Rubber>> scratch;
-  const Object box(make_box(Vec3(0.08, 0.05, 0.12)), "box");
-  auto state = HandState<Barrett<Rubber>>::at(hand, test::approach_pose(Vec3(0, 0.01, 0.06005), -Vec3::UnitZ()),
+  const Object box(make_box(Vec3(0.04, 0.04, 0.12)), "box");
+  auto state = HandState<Barrett<Rubber>>::at(hand, test::approach_pose(Vec3(0, 0, 0.06 + 0.0026 + 0.00005), -Vec3::UnitZ()),
                                               Hand<Barrett<Rubber>>::Dofs::Zero());
   place_links(hand, state, scratch);
   find_grasp_contacts(hand, box, scratch);

@@ -1,12 +1,16 @@
-// The Barrett hand's link boxes, checked with the toolkit's GJK on the shapes' support
-// functions (link_gap.hpp): open postures free of self-collision at every spread, and the
-// fingers closing onto the palm's working surface (z = 0, approach direction +z). What every
+// The Barrett hand's link shapes (the BH8-280 URDF's bodies), checked with the toolkit's GJK on
+// the shapes' support functions (link_gap.hpp): open postures free of self-collision at every
+// spread, and the fingers closing onto the palm (its pad's top at z = 2.6 mm, above the working
+// surface z = 0, approach direction +z). How the shapes match the URDF's is
+// tests/urdf/barrett_bodies.cpp's. What every
 // hand must satisfy (chains contiguous in any posture, ...) is the hand battery's, run on
 // every registered hand in registry.cpp.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <variant>
 
@@ -42,45 +46,89 @@ TEST(BarrettGeometry, OpenPosturesAreFreeOfSelfCollision) {
   }
 }
 
-// The lowest z of link k's box at `poses` (palm frame).
+// The lowest z of link k's shapes at `poses` (palm frame).
 double lowest_z(const BarrettHand& hand, const BarrettHand::LinkPoses& poses, int k) {
-  const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(hand.link_shapes(k).first)];
-  const Pose pose = poses[static_cast<std::size_t>(k)] * placed.offset;
-  const Vec3 down = pose.linear().transpose() * -Vec3::UnitZ();
-  return (pose * std::get<Box>(placed.shape).support(down)).z();
+  double lowest = std::numeric_limits<double>::infinity();
+  const auto [first, last] = hand.link_shapes(k);
+  for (int s = first; s < last; ++s) {
+    const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
+    const Pose pose = poses[static_cast<std::size_t>(k)] * placed.offset;
+    const Vec3 down = pose.linear().transpose() * -Vec3::UnitZ();
+    lowest = std::min(lowest, std::visit([&](const auto& shape) { return (pose * shape.support(down)).z(); },
+                                         placed.shape));
+  }
+  return lowest;
 }
 
-TEST(BarrettGeometry, ClosingFingersComeDownOnTheWorkingSurface) {
-  const BarrettHand hand;
-  for (const double spread : {0.0, std::numbers::pi / 2, std::numbers::pi}) {
-    for (const int k : distal_links) {
-      // The first finger closure at which the distal link touches the palm, by bisection.
-      const auto gap = [&](double q) {
-        return test::link_gap(hand, hand_battery::link_poses(hand, BarrettDofs(spread, q, q, q)), 0, k);
-      };
-      double open = 0.0, closed = hand.upper()[1];
-      ASSERT_GT(gap(open), 0.0);
-      ASSERT_LE(gap(closed), 0.0);
-      for (int i = 0; i < 50; ++i) {
-        const double middle = 0.5 * (open + closed);
-        if (gap(middle) > 0.0) {
-          open = middle;
-        } else {
-          closed = middle;
-        }
-      }
-      // It lands on the working surface, from above: the whole link on the z >= 0 side, at
-      // 132.7 degrees, short of the 144 degree limit.
-      const auto poses = hand_battery::link_poses(hand, BarrettDofs(spread, open, open, open));
-      EXPECT_NEAR(lowest_z(hand, poses, k), 0.0, 1e-9) << spread << ' ' << k;
-      EXPECT_GT(poses[static_cast<std::size_t>(k)].translation().z(), 0.009);
-      EXPECT_NEAR(open, 132.735 * deg, 1e-3 * deg);
-      // Over the palm's footprint, not beside it.
-      const Vec3 tip = poses[static_cast<std::size_t>(k)].translation();
-      EXPECT_LT(std::abs(tip.x()), 0.0445);
-      EXPECT_LT(std::abs(tip.y()), 0.0445);
+// The first finger closure at which distal link k touches the palm, by bisection.
+double first_touch(const BarrettHand& hand, double spread, int k) {
+  const auto gap = [&](double q) {
+    return test::link_gap(hand, hand_battery::link_poses(hand, BarrettDofs(spread, q, q, q)), 0, k);
+  };
+  double open = 0.0, closed = hand.upper()[1];
+  EXPECT_GT(gap(open), 0.0);
+  EXPECT_LE(gap(closed), 0.0);
+  for (int i = 0; i < 50; ++i) {
+    const double middle = 0.5 * (open + closed);
+    if (gap(middle) > 0.0) {
+      open = middle;
+    } else {
+      closed = middle;
     }
   }
+  return open;
+}
+
+// The palm's pad, the URDF's box 76 x 46 x 14 mm centred 72 mm up its base, 76.4 mm below the
+// palm frame: its top face at z = 2.6 mm.
+constexpr double pad_top = 0.0026, pad_half_x = 0.038, pad_half_y = 0.023;
+
+TEST(BarrettGeometry, SpreadSidewaysTheFingersComeDownFlatOnThePad) {
+  const BarrettHand hand;
+  const double spread = std::numbers::pi / 2;
+  for (const int k : {3, 6}) {
+    const double touch = first_touch(hand, spread, k);
+    // The whole link above the pad, its lowest point on it, over its footprint, short of the
+    // 144 degree limit (at 134.810 deg for F1, 134.919 for F2, whose URDF medial zero differs by
+    // 0.335 deg).
+    const auto poses = hand_battery::link_poses(hand, BarrettDofs(spread, touch, touch, touch));
+    EXPECT_NEAR(lowest_z(hand, poses, k), pad_top, 1e-9) << k;
+    const Vec3 tip = poses[static_cast<std::size_t>(k)] * hand.fingertip(k == 3 ? 0 : 1);
+    EXPECT_LT(std::abs(tip.x()), pad_half_x);
+    EXPECT_LT(std::abs(tip.y()), pad_half_y);
+    EXPECT_NEAR(touch, (k == 3 ? 134.810 : 134.919) * deg, 1e-3 * deg) << k;
+  }
+}
+
+TEST(BarrettGeometry, TowardTheThumbTheFingersReachPastThePadAndTouchItsEdge) {
+  // Spread 0 (or pi, mirrored in y) the fingers close along y and their tips pass the pad's
+  // edge at |y| = 23 mm before the distal links touch it: at 141.696 deg (F1), 141.910 (F2).
+  const BarrettHand hand;
+  for (const double spread : {0.0, std::numbers::pi}) {
+    for (const int k : {3, 6}) {
+      const double touch = first_touch(hand, spread, k);
+      const auto poses = hand_battery::link_poses(hand, BarrettDofs(spread, touch, touch, touch));
+      const Vec3 tip = poses[static_cast<std::size_t>(k)] * hand.fingertip(k == 3 ? 0 : 1);
+      EXPECT_GT(std::abs(tip.y()), pad_half_y) << spread << ' ' << k;
+      EXPECT_LT(lowest_z(hand, poses, k), pad_top) << spread << ' ' << k;
+      EXPECT_NEAR(touch, (k == 3 ? 141.696 : 141.910) * deg, 1e-3 * deg) << spread << ' ' << k;
+    }
+  }
+}
+
+TEST(BarrettGeometry, TheThumbComesDownOnTheFingersKnuckleBossWhateverTheSpread) {
+  // The thumb does not spread: it touches the palm at one closure, 138.587 deg, its tip over the
+  // boss between F1 and F2's knuckles (y 20.9 .. 43.2 mm, its top at z = 0.03 mm).
+  const BarrettHand hand;
+  const double touch = first_touch(hand, 0.0, 8);
+  for (const double spread : {std::numbers::pi / 2, std::numbers::pi}) {
+    EXPECT_EQ(first_touch(hand, spread, 8), touch) << spread;
+  }
+  const auto poses = hand_battery::link_poses(hand, BarrettDofs(0.0, touch, touch, touch));
+  const Vec3 tip = poses[8] * hand.fingertip(2);
+  EXPECT_GT(tip.y(), 0.0209);
+  EXPECT_LT(tip.y(), 0.0432);
+  EXPECT_NEAR(touch, 138.587 * deg, 1e-3 * deg);
 }
 
 TEST(BarrettGeometry, AtTheDofLimitTheFingertipsLieBelowTheWorkingSurface) {

@@ -7,23 +7,33 @@
 /// letting the distal link close on after the proximal one is stopped. The material policy
 /// sets the fingers' and palm's friction: `Barrett<Metal>` (mu 0.4), `Barrett<Rubber>` (1.0).
 ///
-/// Geometry: every link is the box bounding its GraspIt! body (the vertex lists of
-/// `models/robots/Barrett/iv/*.iv`, referenced by `models/robots/Barrett/Barrett.xml`), in the
-/// same link frame, so the fingers close onto the palm's working surface (z = 0, the approach
-/// direction +z) as the real hand does. The palm is its bounding box below the working surface
-/// (x +-44.5 mm, y -64.4 .. 44.5 mm, z -82.9 .. 0 mm); its knuckle bosses, which rise 12.8 mm
-/// at the finger roots, are covered by the knuckle links. Boxes are larger than the rounded
-/// bodies they stand for, so contacts form slightly early (by at most a few millimetres at the
-/// rounded edges), never late.
+/// Geometry: every link is the real BH8-280's collision body, copied from the hand's URDF
+/// (`examples/data/hands/barrett-bh8-280/bhand_model.urdf`, BSD 2-clause, (c) 2016 Barrett
+/// Technology, `LICENSE` beside it): its 29 boxes exactly, and the 32-sided prisms of its OBJ
+/// collision meshes (the palm's round body, the thumb's hinge, each knuckle's hinge) as the
+/// cylinders they are inscribed in, at most 0.22 mm larger. Each body is placed in the
+/// built-in link frame by the fixed map between the two files' frames
+/// (`barrett_link_in_urdf`), under which the URDF's forward kinematics and GraspIt!'s DH rows
+/// agree to a micrometre (tests/urdf/barrett_oracle.cpp). The URDF's proximal axes sit 3.6 mm
+/// below its palm pad where GraspIt!'s sit 1 mm below the working surface (z = 0, the
+/// approach direction +z), so the pad rises to z = 2.6 mm, the thumb's knuckle boss to
+/// 4.75 mm and its hinge, about the thumb's proximal axis, to 14.6 mm. The knuckles overlap
+/// the palm's bosses and the proximal links the knuckles, as in the URDF; only the distal
+/// links, which can fold onto the palm, are tested against it.
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <numbers>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "graspdb/contact/point_with_friction.hpp"
+#include "graspdb/core/error.hpp"
 #include "graspdb/hand/concepts.hpp"
 #include "graspdb/hand/material.hpp"
+#include "graspdb/hand/placement.hpp"
 #include "graspdb/hand/spec.hpp"
 
 namespace graspdb {
@@ -33,12 +43,163 @@ namespace detail {
 constexpr double barrett_deg = std::numbers::pi / 180.0;
 constexpr double barrett_mm = 1e-3;
 
-/// A box given by its extent in a link frame (mm), as a shape placed in that frame.
-inline PlacedShape barrett_box(double x0, double x1, double y0, double y1, double z0, double z1) {
-  Pose offset = Pose::Identity();
-  offset.translation() = 0.5 * barrett_mm * Vec3(x0 + x1, y0 + y1, z0 + z1);
-  return {Box(0.5 * barrett_mm * Vec3(x1 - x0, y1 - y0, z1 - z0)), offset};
+/// A `<collision>` box of the BH8-280 URDF as the file writes it, in millimetres and radians:
+/// its `size`, placed at `xyz` and turned by `rpy` (R = Rz(yaw) Ry(pitch) Rx(roll)) in its
+/// URDF link's frame.
+struct BarrettUrdfBox {
+  std::array<double, 3> size;
+  std::array<double, 3> xyz;
+  std::array<double, 3> rpy;
+};
+
+/// A `<collision>` mesh of the URDF, a 32-sided prism, as the cylinder it is inscribed in
+/// (mm): `radius` and `length`, its centre at `xyz` and its axis z turned by `rpy`. The radius
+/// is the prism's rounded up by 1 um, as the OBJ writes its vertices to 1 um (some lie 0.4 um
+/// past the round radius).
+struct BarrettUrdfCylinder {
+  double radius;
+  double length;
+  std::array<double, 3> xyz;
+  std::array<double, 3> rpy;
+};
+
+/// `base_link`: `meshes/collision/base_link_cylinder.obj` (two prisms: the palm's round body
+/// and the thumb's hinge about its proximal axis), then the wrist spine, the pad, F1 and F2's
+/// knuckle boss and the thumb's.
+constexpr std::array<BarrettUrdfCylinder, 2> barrett_urdf_palm_cylinders{{
+    {45.001, 42.0, {0.0, 0.0, 21.0}, {0.0, 0.0, 0.0}},
+    {16.001, 26.0, {0.0, -50.0, 75.0}, {0.0, std::numbers::pi / 2, 0.0}},
+}};
+constexpr std::array<BarrettUrdfBox, 4> barrett_urdf_palm_boxes{{
+    {{26.0, 108.0, 26.0}, {0.0, -11.0, 54.0}, {0.0, 0.0, 0.0}},
+    {{76.0, 46.0, 14.0}, {0.0, 0.0, 72.0}, {0.0, 0.0, 0.0}},
+    {{26.0, 20.0, 10.0}, {0.0, 32.0, 68.0}, {-0.39, 0.0, 0.0}},
+    {{26.0, 20.0, 10.0}, {0.0, -35.0, 70.0}, {-1.03, 0.0, 0.0}},
+}};
+
+/// `finger_<n>_prox_link` (F1 and F2's knuckle): `meshes/collision/prox_link_cylinder.obj`
+/// (the hinge about the proximal axis), then the knuckle's arm and its chamfer.
+constexpr std::array<BarrettUrdfCylinder, 1> barrett_urdf_knuckle_cylinders{{
+    {16.001, 26.0, {-50.0, 0.0, 32.0}, {std::numbers::pi / 2, 0.0, 0.0}},
+}};
+constexpr std::array<BarrettUrdfBox, 2> barrett_urdf_knuckle_boxes{{
+    {{70.0, 24.0, 26.0}, {-29.0, 0.0, 12.0}, {0.0, 0.0, 0.0}},
+    {{20.0, 26.0, 10.0}, {-36.0, 0.0, 30.0}, {0.0, 1.029, 0.0}},
+}};
+
+/// `finger_<n>_med_link` (the proximal link, GraspIt!'s link2), every finger alike.
+constexpr std::array<BarrettUrdfBox, 4> barrett_urdf_proximal_boxes{{
+    {{36.0, 24.0, 18.0}, {-40.0, 3.0, 1.0}, {0.0, 0.0, 0.0}},
+    {{32.0, 22.0, 10.0}, {-6.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
+    {{20.0, 22.0, 10.0}, {-68.0, 3.0, 1.0}, {0.0, 0.0, 0.0}},
+    {{8.0, 22.0, 18.0}, {-19.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
+}};
+
+/// `finger_<n>_dist_link` (GraspIt!'s link3): the pad, the root and the tip.
+constexpr std::array<BarrettUrdfBox, 3> barrett_urdf_distal_boxes{{
+    {{14.0, 38.0, 20.0}, {-22.0, 23.0, 0.0}, {0.0, 0.0, 0.8988}},
+    {{18.0, 22.0, 20.0}, {-2.0, 2.0, 0.0}, {0.0, 0.0, 0.7766}},
+    {{12.0, 12.0, 20.0}, {-38.0, 34.0, 0.0}, {0.0, 0.0, 1.614}},
+}};
+
+/// Per finger (F1, F2, thumb F3) the origin of the URDF's `finger_<n>_dist_joint` in its
+/// medial link's frame (mm, z = 0): the distal axis, 70.000 mm from the proximal one.
+constexpr std::array<std::array<double, 2>, 3> barrett_urdf_distal_axis{{
+    {-69.936, 3.0},
+    {-69.917, 3.4087},
+    {-69.936, 3.0},
+}};
+
+/// The proximal joint angle theta (rad) of finger `chain` at which the URDF's medial joint
+/// is 0: the URDF's distal axis lies this far above its medial frame's -x axis (2.456 deg
+/// on F1 and the thumb, 2.791 deg on F2).
+inline double barrett_urdf_medial_zero(int chain) noexcept {
+  const auto& axis = barrett_urdf_distal_axis[static_cast<std::size_t>(chain)];
+  return std::atan2(axis[1], -axis[0]);
 }
+
+/// The distal joint angle theta at which the URDF's distal joint is 0: both files' open
+/// finger, GraspIt!'s distal link bent by `theta = q / 3 + 40 deg` at q = 0.
+constexpr double barrett_urdf_distal_zero = 40.0 * barrett_deg;
+
+/// A turn by `angle` (rad) about the unit `axis`.
+inline Pose barrett_turn(const Vec3& axis, double angle) {
+  return Pose(Eigen::AngleAxisd(angle, axis));
+}
+
+/// A translation given in mm.
+inline Pose barrett_shift(double x, double y, double z) {
+  Pose shift = Pose::Identity();
+  shift.translation() = barrett_mm * Vec3(x, y, z);
+  return shift;
+}
+
+/// A half turn about y, reversing z: the URDF's finger joints close by turning negatively
+/// about their z axes, GraspIt!'s positively.
+inline Pose barrett_flip() { return barrett_turn(Vec3::UnitY(), std::numbers::pi); }
+
+}  // namespace detail
+
+/// The frame of the built-in Barrett's link `link` (`Barrett<M>::links()` order) in the frame
+/// of the corresponding link of the BH8-280 URDF, a fixed pose (m):
+/// - palm in `base_link`: 76.4 mm up, the proximal axes' height in the URDF (41.5 + 33.9 mm)
+///   over their height in GraspIt!'s palm frame (-1 mm);
+/// - knuckle in `finger_<n>_prox_link`: the URDF's medial joint frame (origin xyz
+///   (-50, 0, 33.9) mm, rpy (pi/2, 0, 0)) with z reversed;
+/// - proximal link in `finger_<n>_med_link`: at the URDF's distal joint origin, turned about z
+///   by minus `detail::barrett_urdf_medial_zero` (so x runs along the medial link), z reversed;
+/// - distal link in `finger_<n>_dist_link`: that turn and reversal, then GraspIt!'s distal DH
+///   row at `detail::barrett_urdf_distal_zero` (a turn of 40 deg about z, 55 mm along x).
+/// Throws `Error` for a link outside [0, 9).
+inline Pose barrett_link_in_urdf(int link) {
+  using namespace detail;
+  if (link < 0 || link >= 9) {
+    throw Error("barrett_link_in_urdf", "link", std::to_string(link) + " is not in [0, 9)");
+  }
+  if (link == 0) return barrett_shift(0.0, 0.0, 76.4);
+  if (link == 1 || link == 4) {
+    return barrett_shift(-50.0, 0.0, 33.9) * barrett_turn(Vec3::UnitX(), std::numbers::pi / 2) *
+           barrett_flip();
+  }
+  const int chain = link < 4 ? 0 : link < 7 ? 1 : 2;
+  const Pose along_medial = barrett_turn(Vec3::UnitZ(), -barrett_urdf_medial_zero(chain)) * barrett_flip();
+  const bool proximal = link == 2 || link == 5 || link == 7;
+  if (proximal) {
+    const auto& axis = barrett_urdf_distal_axis[static_cast<std::size_t>(chain)];
+    return barrett_shift(axis[0], axis[1], 0.0) * along_medial;
+  }
+  return along_medial * barrett_turn(Vec3::UnitZ(), barrett_urdf_distal_zero) *
+         barrett_shift(55.0, 0.0, 0.0);
+}
+
+namespace detail {
+
+/// The URDF's `box` in the frame of a built-in link whose frame is `link_in_urdf`.
+inline PlacedShape barrett_box(const BarrettUrdfBox& box, const Pose& link_in_urdf) {
+  const Pose placed = barrett_shift(box.xyz[0], box.xyz[1], box.xyz[2]) * Pose(rpy_rotation(box.rpy));
+  return {Box(0.5 * barrett_mm * to_vec3(box.size)), link_in_urdf.inverse(Eigen::Isometry) * placed};
+}
+
+/// The URDF's cylinder `c` in the frame of a built-in link whose frame is `link_in_urdf`.
+inline PlacedShape barrett_cylinder(const BarrettUrdfCylinder& c, const Pose& link_in_urdf) {
+  const Pose placed = barrett_shift(c.xyz[0], c.xyz[1], c.xyz[2]) * Pose(rpy_rotation(c.rpy));
+  return {Cylinder(barrett_mm * c.radius, 0.5 * barrett_mm * c.length),
+          link_in_urdf.inverse(Eigen::Isometry) * placed};
+}
+
+/// The shapes of built-in link `link`: its URDF cylinders, then its boxes.
+template <std::size_t C, std::size_t B>
+std::vector<PlacedShape> barrett_shapes(int link, const std::array<BarrettUrdfCylinder, C>& cylinders,
+                                        const std::array<BarrettUrdfBox, B>& boxes) {
+  const Pose frame = barrett_link_in_urdf(link);
+  std::vector<PlacedShape> shapes;
+  for (const BarrettUrdfCylinder& cylinder : cylinders) shapes.push_back(barrett_cylinder(cylinder, frame));
+  for (const BarrettUrdfBox& box : boxes) shapes.push_back(barrett_box(box, frame));
+  return shapes;
+}
+
+/// The links without a URDF mesh.
+constexpr std::array<BarrettUrdfCylinder, 0> barrett_no_cylinders{};
 
 /// The proximal and distal DH rows of one finger, driven by `dof`, with the names of the
 /// corresponding joints of the BH8-280 URDF (`finger_<n>_med_joint`, `finger_<n>_dist_joint`).
@@ -112,26 +273,29 @@ struct Barrett {
       {{0.0, -0.050, -0.001}, {0.0, 0.0, -1.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0}},
   }};
 
-  /// Palm, then per finger its links root to tip; the distal links may fold onto the palm.
+  /// Palm, then per finger its links root to tip (the URDF's bodies, see the file comment);
+  /// the distal links may fold onto the palm.
   static std::vector<LinkSpec> links() {
-    using detail::barrett_box;
-    const auto knuckle = [] { return barrett_box(-61.9, 14.4, -33.5, 13.8, -12.4, 12.4); };
-    const auto proximal = [] { return barrett_box(-84.0, 7.7, -11.8, 15.0, -9.5, 9.4); };
-    const auto distal = [] { return barrett_box(-65.5, 2.0, -9.1, 10.7, -11.5, 11.5); };
-    const auto link = [](std::string_view name, int chain, int joint, PlacedShape shape,
+    using namespace detail;
+    const auto knuckle = [](int link) {
+      return barrett_shapes(link, barrett_urdf_knuckle_cylinders, barrett_urdf_knuckle_boxes);
+    };
+    const auto proximal = [](int link) { return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_proximal_boxes); };
+    const auto distal = [](int link) { return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_distal_boxes); };
+    const auto link = [](std::string_view name, int chain, int joint, std::vector<PlacedShape> shapes,
                          bool palm) {
-      return LinkSpec{name, chain, joint, {std::move(shape)}, LinkContact::point, M::mu, palm};
+      return LinkSpec{name, chain, joint, std::move(shapes), LinkContact::point, M::mu, palm};
     };
     return {
-        link("palm", -1, -1, barrett_box(-44.5, 44.5, -64.4, 44.5, -82.9, 0.0), false),
-        link("f1_knuckle", 0, 0, knuckle(), false),
-        link("f1_proximal", 0, 1, proximal(), false),
-        link("f1_distal", 0, 2, distal(), true),
-        link("f2_knuckle", 1, 3, knuckle(), false),
-        link("f2_proximal", 1, 4, proximal(), false),
-        link("f2_distal", 1, 5, distal(), true),
-        link("f3_proximal", 2, 6, proximal(), false),
-        link("f3_distal", 2, 7, distal(), true),
+        link("palm", -1, -1, barrett_shapes(0, barrett_urdf_palm_cylinders, barrett_urdf_palm_boxes), false),
+        link("f1_knuckle", 0, 0, knuckle(1), false),
+        link("f1_proximal", 0, 1, proximal(2), false),
+        link("f1_distal", 0, 2, distal(3), true),
+        link("f2_knuckle", 1, 3, knuckle(4), false),
+        link("f2_proximal", 1, 4, proximal(5), false),
+        link("f2_distal", 1, 5, distal(6), true),
+        link("f3_proximal", 2, 6, proximal(7), false),
+        link("f3_distal", 2, 7, distal(8), true),
     };
   }
 
