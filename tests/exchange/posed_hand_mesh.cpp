@@ -8,12 +8,14 @@
 #include <algorithm>
 #include <span>
 #include <string>
+#include <variant>
 
 #include "exchange/real_grasp.hpp"
 #include "graspdb/exchange/posed_hand_mesh.hpp"
 #include "graspdb/geometry/aabb.hpp"
 #include "graspdb/geometry/io/obj.hpp"
 #include "graspdb/geometry/io/ply.hpp"
+#include "graspdb/geometry/shape_mesh.hpp"
 #include "graspdb/hand/hand_state.hpp"
 #include "support/error_message.hpp"
 
@@ -56,10 +58,24 @@ TEST(PosedHandMesh, HoldsTheObjectAndEveryFingertipOfARealGrasp) {
     EXPECT_TRUE(holds(hand_box, tip)) << "fingertip " << c << " at " << tip.transpose();
     EXPECT_LT(tip.norm(), 0.04 + 0.03) << "fingertip " << c;
   }
-  // Barrett links are boxes: 8 corners and 12 triangles each.
-  EXPECT_EQ(scene.vertices.size(), object.vertices.size() + 9 * 8);
-  EXPECT_EQ(scene.triangles.size(), object.triangles.size() + 9 * 12);
-  // The palm box spans 89 mm across in its x and y extents: the posed mesh is in metres.
+  // The Barrett's 29 boxes are drawn as 8 corners and 12 triangles each, its 4 cylinders as
+  // shape_mesh facets them.
+  std::size_t vertices = 0, triangles = 0, boxes = 0;
+  for (const PlacedShape& s : hand.shapes()) {
+    const TriMesh drawn = shape_mesh(s.shape, 2);
+    if (std::holds_alternative<Box>(s.shape)) {
+      ++boxes;
+      EXPECT_EQ(drawn.vertices.size(), 8u);
+      EXPECT_EQ(drawn.triangles.size(), 12u);
+    }
+    vertices += drawn.vertices.size();
+    triangles += drawn.triangles.size();
+  }
+  EXPECT_EQ(boxes, 29u);
+  EXPECT_EQ(hand.shapes().size(), 33u);
+  EXPECT_EQ(scene.vertices.size(), object.vertices.size() + vertices);
+  EXPECT_EQ(scene.triangles.size(), object.triangles.size() + triangles);
+  // The palm's round body is 90 mm across: the posed mesh is in metres.
   EXPECT_NEAR(hand_box.size().maxCoeff(), 0.2, 0.1);
 }
 
@@ -72,14 +88,24 @@ TEST(PosedHandMesh, PlacesEachLinkWhereForwardKinematicsPutsIt) {
   const TriMesh posed = meshes.posed(joints, palm);
   Hand<test::ExchangeHand>::LinkPoses links;
   hand.forward_kinematics(joints, links);
+  std::size_t first = 0;
   for (int s = 0; s < static_cast<int>(hand.shapes().size()); ++s) {
     const PlacedShape& shape = hand.shapes()[static_cast<std::size_t>(s)];
     const Pose at = palm * links[static_cast<std::size_t>(hand.shape_link(s))] * shape.offset;
     const Aabb expected = world_bounds(shape.shape, at);
-    const Aabb got = bounds_of(posed, 8 * static_cast<std::size_t>(s), 8 * static_cast<std::size_t>(s + 1));
-    EXPECT_LT((got.lo - expected.lo).cwiseAbs().maxCoeff(), 1e-12) << "shape " << s;
-    EXPECT_LT((got.hi - expected.hi).cwiseAbs().maxCoeff(), 1e-12) << "shape " << s;
+    const std::size_t count = shape_mesh(shape.shape, 2).vertices.size();
+    const Aabb got = bounds_of(posed, first, first + count);
+    first += count;
+    if (std::holds_alternative<Box>(shape.shape)) {
+      // A box's corners are drawn exactly.
+      EXPECT_LT((got.lo - expected.lo).cwiseAbs().maxCoeff(), 1e-12) << "shape " << s;
+      EXPECT_LT((got.hi - expected.hi).cwiseAbs().maxCoeff(), 1e-12) << "shape " << s;
+    } else {
+      // A faceted cylinder is inscribed in the cylinder.
+      EXPECT_TRUE(holds(expected, got.lo) && holds(expected, got.hi)) << "shape " << s;
+    }
   }
+  EXPECT_EQ(first, posed.vertices.size());
 }
 
 TEST(PosedHandMesh, WritesAndReadsBackThroughObjAndPly) {
