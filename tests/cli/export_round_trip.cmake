@@ -80,10 +80,11 @@ if(FORMAT STREQUAL "moveit")
     message(FATAL_ERROR "grasps.json: ${messages} messages, frame ${frame}, joint ${joint}, quality ${quality} (epsilon ${epsilon})")
   endif()
 else()
-  # Each file holds the object and the hand's nine link boxes (8 corners each).
+  # Each file holds the object and the Barrett's 33 link shapes, the BH8-280 URDF's bodies: 29
+  # boxes (8 corners each) and 4 cylinders (112 vertices each as shape_mesh draws them).
   execute_process(COMMAND ${CLI} massprops ${mesh_file} --json OUTPUT_VARIABLE sphere)
   string(REGEX MATCH "\"vertices\":([0-9]+)" found "${sphere}")
-  math(EXPR expected "${CMAKE_MATCH_1} + 72")
+  math(EXPR expected "${CMAKE_MATCH_1} + 29 * 8 + 4 * 112")
   math(EXPR last "${count} - 1")
   foreach(i RANGE ${last})
     set(name "grasp_00${i}.${FORMAT}")
