@@ -15,7 +15,9 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -128,7 +130,8 @@ std::vector<UrdfPiece> urdf_pieces(const UrdfLink& link) {
     if (const auto* box = std::get_if<UrdfBox>(&c.geometry)) {
       pieces.push_back({c.origin, box->half_extents});
     } else {
-      for (auto& points : obj_objects(std::get<UrdfMesh>(c.geometry).path)) pieces.push_back({c.origin, points});
+      for (auto& points : obj_objects(std::get<UrdfMesh>(c.geometry).path))
+        pieces.push_back({c.origin, points});
     }
   }
   return pieces;
@@ -141,14 +144,16 @@ std::vector<Vec3> piece_samples(const UrdfPiece& piece) {
   const auto& vertices = std::get<std::vector<Vec3>>(piece.box_or_points);
   std::vector<Vec3> points = vertices;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    for (std::size_t j = i + 1; j < vertices.size(); ++j) points.push_back(0.5 * (vertices[i] + vertices[j]));
+    for (std::size_t j = i + 1; j < vertices.size(); ++j)
+      points.push_back(0.5 * (vertices[i] + vertices[j]));
   }
   return points;
 }
 
 // The distance from `p` (collision frame) to a piece: 0 inside.
 double piece_distance(const UrdfPiece& piece, const Vec3& p) {
-  if (const auto* h = std::get_if<Vec3>(&piece.box_or_points)) return (p.cwiseAbs() - *h).cwiseMax(0.0).norm();
+  if (const auto* h = std::get_if<Vec3>(&piece.box_or_points))
+    return (p.cwiseAbs() - *h).cwiseMax(0.0).norm();
   const AnyShape hull = ConvexPolytope(std::get<std::vector<Vec3>>(piece.box_or_points));
   Pose at = Pose::Identity();
   at.translation() = p;
@@ -159,7 +164,8 @@ TEST(BarrettBodies, EveryLinkHasItsUrdfBodies) {
   const BarrettBodiesHand hand;
   for (int k = 0; k < BarrettBodiesHand::link_count; ++k) {
     const auto [first, last] = hand.link_shapes(k);
-    EXPECT_EQ(static_cast<std::size_t>(last - first), urdf_pieces(bh8_280_link(k)).size()) << hand.link(k).name;
+    EXPECT_EQ(static_cast<std::size_t>(last - first), urdf_pieces(bh8_280_link(k)).size())
+        << hand.link(k).name;
   }
 }
 
@@ -175,11 +181,13 @@ TEST(BarrettBodies, EveryUrdfBodyLiesInsideItsBuiltInLink) {
         double outside = std::numeric_limits<double>::infinity();
         for (int s = first; s < last; ++s) {
           const PlacedShape& placed = hand.shapes()[static_cast<std::size_t>(s)];
-          outside = std::min(outside, outside_distance(placed.shape, placed.offset.inverse(Eigen::Isometry) * p));
+          outside = std::min(
+              outside, outside_distance(placed.shape, placed.offset.inverse(Eigen::Isometry) * p));
         }
         worst = std::max(worst, outside);
       }
-      EXPECT_LE(worst, 1e-9) << hand.link(k).name << ", piece at " << piece.origin.translation().transpose();
+      EXPECT_LE(worst, 1e-9) << hand.link(k).name << ", piece at "
+                             << piece.origin.translation().transpose();
     }
   }
 }
@@ -210,7 +218,8 @@ TEST(BarrettBodies, EveryPointOfTheBuiltInShapesIsWithinTwoMillimetresOfTheUrdfB
         const Vec3 p = link_in_urdf * placed.offset * sample;
         double distance = std::numeric_limits<double>::infinity();
         for (const UrdfPiece& piece : pieces) {
-          distance = std::min(distance, piece_distance(piece, piece.origin.inverse(Eigen::Isometry) * p));
+          distance =
+              std::min(distance, piece_distance(piece, piece.origin.inverse(Eigen::Isometry) * p));
         }
         worst = std::max(worst, distance);
       }

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -58,16 +59,20 @@ const BarrettUrdf& barrett_urdf() {
                             "hands/barrett-bh8-280/bhand_model.urdf");
     u.dofs = urdf_dofs(u.hand);
     for (std::size_t k = 0; k < 9; ++k) {
-      const auto at = std::find_if(u.hand.links.begin(), u.hand.links.end(), [&](const UrdfLink& l) {
-        return l.name == barrett_urdf_link_names[k];
-      });
-      if (at == u.hand.links.end()) throw std::runtime_error("no URDF link " + std::string(barrett_urdf_link_names[k]));
+      const auto at =
+          std::find_if(u.hand.links.begin(), u.hand.links.end(),
+                       [&](const UrdfLink& l) { return l.name == barrett_urdf_link_names[k]; });
+      if (at == u.hand.links.end())
+        throw std::runtime_error("no URDF link " + std::string(barrett_urdf_link_names[k]));
       u.link_of[k] = static_cast<std::size_t>(at - u.hand.links.begin());
     }
     const BarrettHand built_in;
     for (std::size_t j = 0; j < 8; ++j) {
-      const auto joint = detail::urdf_joint_index(u.hand, std::string(built_in.joint(static_cast<int>(j)).name));
-      if (!joint) throw std::runtime_error("no URDF joint " + std::string(built_in.joint(static_cast<int>(j)).name));
+      const auto joint =
+          detail::urdf_joint_index(u.hand, std::string(built_in.joint(static_cast<int>(j)).name));
+      if (!joint)
+        throw std::runtime_error("no URDF joint " +
+                                 std::string(built_in.joint(static_cast<int>(j)).name));
       const auto d = std::find(u.dofs.joint_of_dof.begin(), u.dofs.joint_of_dof.end(), *joint);
       u.dof_of_joint[j] = static_cast<std::size_t>(d - u.dofs.joint_of_dof.begin());
     }
@@ -80,7 +85,8 @@ const BarrettUrdf& barrett_urdf() {
 std::vector<Pose> barrett_urdf_poses(const BarrettJointValues& urdf_values) {
   const BarrettUrdf& u = barrett_urdf();
   std::vector<double> dof_values(u.dofs.size(), 0.0);
-  for (std::size_t j = 0; j < 8; ++j) dof_values[u.dof_of_joint[j]] = urdf_values[static_cast<Eigen::Index>(j)];
+  for (std::size_t j = 0; j < 8; ++j)
+    dof_values[u.dof_of_joint[j]] = urdf_values[static_cast<Eigen::Index>(j)];
   return urdf_link_poses(u.hand, u.dofs, dof_values);
 }
 
@@ -104,16 +110,18 @@ Disagreement disagreement(const BarrettHand& hand, const BarrettHand::JointValue
   const Pose palm_in_base = barrett_link_in_urdf(0);
   Disagreement worst;
   for (int k = 0; k < BarrettHand::link_count; ++k) {
-    const Pose expected = urdf[barrett_urdf().link_of[static_cast<std::size_t>(k)]] * barrett_link_in_urdf(k);
+    const Pose expected =
+        urdf[barrett_urdf().link_of[static_cast<std::size_t>(k)]] * barrett_link_in_urdf(k);
     const Pose got = palm_in_base * built_in[static_cast<std::size_t>(k)];
-    worst.translation = std::max(worst.translation, (got.translation() - expected.translation()).norm());
+    worst.translation =
+        std::max(worst.translation, (got.translation() - expected.translation()).norm());
     worst.rotation = std::max(worst.rotation, rotation_error(got.linear(), expected.linear()));
   }
   for (int c = 0; c < BarrettHand::chain_count; ++c) {
     const int tip = hand.chain_tip(c);
     const Vec3 got = palm_in_base * built_in[static_cast<std::size_t>(tip)] * hand.fingertip(c);
-    const Vec3 expected =
-        urdf[barrett_urdf().link_of[static_cast<std::size_t>(tip)]] * barrett_link_in_urdf(tip) * hand.fingertip(c);
+    const Vec3 expected = urdf[barrett_urdf().link_of[static_cast<std::size_t>(tip)]] *
+                          barrett_link_in_urdf(tip) * hand.fingertip(c);
     worst.fingertip = std::max(worst.fingertip, (got - expected).norm());
   }
   return worst;
@@ -159,7 +167,8 @@ TEST(BarrettUrdfOracle, AgreeWhenTheBreakawayLetsTheDistalLinksCloseOnAlone) {
       distal(0.0, 48.0 * deg);
   for (int i = 0; i < samples; ++i) {
     BarrettHand::JointValues v;
-    v << spread(rng), proximal(rng), distal(rng), 0.0, proximal(rng), distal(rng), proximal(rng), distal(rng);
+    v << spread(rng), proximal(rng), distal(rng), 0.0, proximal(rng), distal(rng), proximal(rng),
+        distal(rng);
     v[3] = v[0];
     expect_agreement(disagreement(hand, v));
   }
@@ -181,9 +190,11 @@ TEST(BarrettUrdfOracle, TheCheckFailsForAWrongSignOrZero) {
 }
 
 TEST(BarrettUrdfOracle, ALinkOutsideTheHandIsRefused) {
-  EXPECT_THAT(test::error_message([] { barrett_link_in_urdf(-1); }), testing::HasSubstr("-1 is not in [0, 9)"));
+  EXPECT_THAT(test::error_message([] { barrett_link_in_urdf(-1); }),
+              testing::HasSubstr("-1 is not in [0, 9)"));
   EXPECT_THAT(test::error_message([] { barrett_link_in_urdf(9); }),
-              testing::AllOf(testing::HasSubstr("barrett_link_in_urdf"), testing::HasSubstr("9 is not in [0, 9)")));
+              testing::AllOf(testing::HasSubstr("barrett_link_in_urdf"),
+                             testing::HasSubstr("9 is not in [0, 9)")));
 }
 
 TEST(BarrettUrdfOracle, LinkLengthsAgree) {
@@ -192,8 +203,8 @@ TEST(BarrettUrdfOracle, LinkLengthsAgree) {
   // 70.0003 mm (F1, thumb) and 70.00004 mm (F2) beyond (GraspIt!'s a = 70 mm).
   const BarrettUrdf& u = barrett_urdf();
   const BarrettHand hand;
-  const std::vector<Pose> urdf =
-      barrett_urdf_poses(barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(0.4, 0.6, 0.8, 1.0))));
+  const std::vector<Pose> urdf = barrett_urdf_poses(
+      barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(0.4, 0.6, 0.8, 1.0))));
   const auto at = [&](int k) { return urdf[u.link_of[static_cast<std::size_t>(k)]].translation(); };
   for (const int knuckle : {1, 4}) {
     EXPECT_NEAR(std::abs(at(knuckle).x()), 0.025, 1e-9);
@@ -223,7 +234,8 @@ TEST(BarrettUrdfOracle, TheBuiltInsClosingRangeReachesPastTheUrdfsLimits) {
   // Open, at either spread limit, every joint is within the URDF's limits (the spread to the
   // URDF's 3.14 written for pi).
   for (const double spread : {0.0, std::numbers::pi}) {
-    const BarrettJointValues open = barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(spread, 0, 0, 0)));
+    const BarrettJointValues open =
+        barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(spread, 0, 0, 0)));
     for (std::size_t j = 0; j < 8; ++j) {
       EXPECT_GE(open[static_cast<Eigen::Index>(j)], urdf_limits(j)[0] - 0.0016) << j;
       EXPECT_LE(open[static_cast<Eigen::Index>(j)], urdf_limits(j)[1] + 0.0016) << j;
@@ -232,7 +244,8 @@ TEST(BarrettUrdfOracle, TheBuiltInsClosingRangeReachesPastTheUrdfsLimits) {
   // Closed to 144 deg, the medial joints pass the URDF's -2.44 by 6.74 deg (F2: 6.41 deg), the
   // distal ones its -0.785 by 3.02 deg.
   const double q = hand.upper()[1];
-  const BarrettJointValues closed = barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(0, q, q, q)));
+  const BarrettJointValues closed =
+      barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(0, q, q, q)));
   const double f1_zero = std::atan2(3.0, 69.936), f2_zero = std::atan2(3.4087, 69.917);
   EXPECT_NEAR(closed[1], -(q + 5.0 * deg - f1_zero), 1e-12);
   EXPECT_NEAR(closed[4], -(q + 5.0 * deg - f2_zero), 1e-12);

@@ -162,7 +162,8 @@ inline Pose barrett_link_in_urdf(int link) {
            barrett_flip();
   }
   const int chain = link < 4 ? 0 : link < 7 ? 1 : 2;
-  const Pose along_medial = barrett_turn(Vec3::UnitZ(), -barrett_urdf_medial_zero(chain)) * barrett_flip();
+  const Pose along_medial =
+      barrett_turn(Vec3::UnitZ(), -barrett_urdf_medial_zero(chain)) * barrett_flip();
   const bool proximal = link == 2 || link == 5 || link == 7;
   if (proximal) {
     const auto& axis = barrett_urdf_distal_axis[static_cast<std::size_t>(chain)];
@@ -176,8 +177,10 @@ namespace detail {
 
 /// The URDF's `box` in the frame of a built-in link whose frame is `link_in_urdf`.
 inline PlacedShape barrett_box(const BarrettUrdfBox& box, const Pose& link_in_urdf) {
-  const Pose placed = barrett_shift(box.xyz[0], box.xyz[1], box.xyz[2]) * Pose(rpy_rotation(box.rpy));
-  return {Box(0.5 * barrett_mm * to_vec3(box.size)), link_in_urdf.inverse(Eigen::Isometry) * placed};
+  const Pose placed =
+      barrett_shift(box.xyz[0], box.xyz[1], box.xyz[2]) * Pose(rpy_rotation(box.rpy));
+  return {Box(0.5 * barrett_mm * to_vec3(box.size)),
+          link_in_urdf.inverse(Eigen::Isometry) * placed};
 }
 
 /// The URDF's cylinder `c` in the frame of a built-in link whose frame is `link_in_urdf`.
@@ -189,11 +192,12 @@ inline PlacedShape barrett_cylinder(const BarrettUrdfCylinder& c, const Pose& li
 
 /// The shapes of built-in link `link`: its URDF cylinders, then its boxes.
 template <std::size_t C, std::size_t B>
-std::vector<PlacedShape> barrett_shapes(int link, const std::array<BarrettUrdfCylinder, C>& cylinders,
+std::vector<PlacedShape> barrett_shapes(int link,
+                                        const std::array<BarrettUrdfCylinder, C>& cylinders,
                                         const std::array<BarrettUrdfBox, B>& boxes) {
   const Pose frame = barrett_link_in_urdf(link);
   std::vector<PlacedShape> shapes;
-  for (const BarrettUrdfCylinder& cylinder : cylinders) shapes.push_back(barrett_cylinder(cylinder, frame));
+  for (const BarrettUrdfCylinder& c : cylinders) shapes.push_back(barrett_cylinder(c, frame));
   for (const BarrettUrdfBox& box : boxes) shapes.push_back(barrett_box(box, frame));
   return shapes;
 }
@@ -280,14 +284,19 @@ struct Barrett {
     const auto knuckle = [](int link) {
       return barrett_shapes(link, barrett_urdf_knuckle_cylinders, barrett_urdf_knuckle_boxes);
     };
-    const auto proximal = [](int link) { return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_proximal_boxes); };
-    const auto distal = [](int link) { return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_distal_boxes); };
-    const auto link = [](std::string_view name, int chain, int joint, std::vector<PlacedShape> shapes,
-                         bool palm) {
+    const auto proximal = [](int link) {
+      return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_proximal_boxes);
+    };
+    const auto distal = [](int link) {
+      return barrett_shapes(link, barrett_no_cylinders, barrett_urdf_distal_boxes);
+    };
+    const auto link = [](std::string_view name, int chain, int joint,
+                         std::vector<PlacedShape> shapes, bool palm) {
       return LinkSpec{name, chain, joint, std::move(shapes), LinkContact::point, M::mu, palm};
     };
     return {
-        link("palm", -1, -1, barrett_shapes(0, barrett_urdf_palm_cylinders, barrett_urdf_palm_boxes), false),
+        link("palm", -1, -1,
+             barrett_shapes(0, barrett_urdf_palm_cylinders, barrett_urdf_palm_boxes), false),
         link("f1_knuckle", 0, 0, knuckle(1), false),
         link("f1_proximal", 0, 1, proximal(2), false),
         link("f1_distal", 0, 2, distal(3), true),
