@@ -4,7 +4,8 @@
 // names its sources by file name and FNV-1a digest (of the URDF with every mesh it reads, and
 // of the configuration), so two builds from the same files write the same bytes. --depfile
 // writes a Makefile rule naming every file read, for build systems (CMake's
-// graspdb_add_hand) to regenerate when any of them changes.
+// graspdb_add_hand) to regenerate when any of them changes; a header that already holds the
+// same bytes is not rewritten.
 
 #include <algorithm>
 #include <cstdint>
@@ -36,6 +37,11 @@ namespace {
 std::uint64_t file_digest(const std::filesystem::path& path, std::uint64_t hash = graspdb::fnv1a_offset_basis) {
   const std::vector<char> bytes = read_file_bytes(path);
   return graspdb::fnv1a(std::string_view(bytes.data(), bytes.size()), hash);
+}
+
+bool same_bytes(const std::filesystem::path& path, const std::string& text) {
+  const std::vector<char> bytes = read_file_bytes(path);
+  return std::string_view(bytes.data(), bytes.size()) == text;
 }
 
 /// A path for a Makefile rule: spaces, '#' and '$' escaped.
@@ -106,7 +112,9 @@ int run_hand_policy(const Words& words) {
     std::error_code ignored;
     std::filesystem::create_directories(parent, ignored);
   }
-  write_output_file(*out, source);
+  // The same bytes are left as they are, so a build regenerating an unchanged hand does not
+  // recompile everything that includes it.
+  if (!(std::filesystem::is_regular_file(*out) && same_bytes(*out, source))) write_output_file(*out, source);
   if (const auto depfile = args.value("--depfile")) {
     std::string rule = make_path(*out) + ":";
     for (const std::string& input : inputs) rule += " \\\n  " + make_path(std::filesystem::absolute(input).lexically_normal().string());

@@ -26,8 +26,7 @@
 
 namespace graspdb::cli {
 
-namespace detail {
-
+/// Reads HAND.json's keys into a HandPolicyConfig, naming `file` in its errors.
 class HandPolicyConfigReader {
  public:
   explicit HandPolicyConfigReader(std::string file) : file_(std::move(file)) {}
@@ -106,11 +105,9 @@ class HandPolicyConfigReader {
   std::string file_;
 };
 
-}  // namespace detail
-
 /// The configuration in the JSON file at `path`.
 inline HandPolicyConfig read_hand_policy_config(const std::filesystem::path& path) {
-  return detail::HandPolicyConfigReader(path.string()).read(read_json_file(path));
+  return HandPolicyConfigReader(path.string()).read(read_json_file(path));
 }
 
 }  // namespace graspdb::cli

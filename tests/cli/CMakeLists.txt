@@ -336,12 +336,20 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/view.cmake)
 if(TARGET graspdb_hand_policy)
   set(hands ${data}/hands)
   set(generated ${PROJECT_BINARY_DIR}/graspdb_hands/graspdb_shipped_hand_policies/graspdb/hands)
-  foreach(pair "franka-hand=franka-hand/franka_hand.urdf" "barrett-urdf=barrett-bh8-280/bhand_model.urdf")
-    string(REPLACE "=" ";" pair ${pair})
-    list(GET pair 0 name)
-    list(GET pair 1 urdf)
+  foreach(triple "franka-hand=franka-hand/franka_hand.urdf=none"
+                 "barrett-urdf=barrett-bh8-280/bhand_model.urdf=barrett-bh8-280/barrett-urdf.json")
+    string(REPLACE "=" ";" triple "${triple}")
+    list(GET triple 0 name)
+    list(GET triple 1 urdf)
+    list(GET triple 2 config)
+    if(config STREQUAL "none")
+      set(config "")
+    else()
+      set(config ${hands}/${config})
+    endif()
     add_test(NAME cli.hand_policy_${name}
              COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:graspdb_cli> -DURDF=${hands}/${urdf} -DNAME=${name}
+                     -DCONFIG=${config}
                      -DBUILT=${generated}/${name}.hpp -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hand_policy_${name}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/hand_policy.cmake)
     set_tests_properties(cli.hand_policy_${name} PROPERTIES LABELS cli)

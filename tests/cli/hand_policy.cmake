@@ -1,12 +1,16 @@
 # graspdb hand-policy: the header it writes for a shipped URDF is byte for byte the one the build
 # generated with graspdb-hand-policy (graspdb_add_hand), the same on every run, and its
 # --depfile names the URDF and every collision mesh. -DCLI=graspdb -DURDF=file -DNAME=name
-# -DBUILT=the build's header -DWORK=folder
+# [-DCONFIG=HAND.json] -DBUILT=the build's header -DWORK=folder
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
+set(config)
+if(CONFIG)
+  set(config --config ${CONFIG})
+endif()
 foreach(run first second)
   execute_process(COMMAND ${CLI} hand-policy ${URDF} --name ${NAME} --out ${WORK}/${run}/${NAME}.hpp
-                          --depfile ${WORK}/${run}.d
+                          --depfile ${WORK}/${run}.d ${config}
                   RESULT_VARIABLE status ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "hand-policy failed (${status}): ${err}")

@@ -14,9 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <numbers>
 #include <string>
@@ -98,26 +96,6 @@ double outside_distance(const AnyShape& shape, const Vec3& p) {
   throw std::runtime_error("the built-in Barrett has only boxes and cylinders");
 }
 
-// The vertices of each object (`o` line) of an OBJ file.
-std::vector<std::vector<Vec3>> obj_objects(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error("cannot read " + path);
-  std::vector<std::vector<Vec3>> objects;
-  std::string line;
-  while (std::getline(file, line)) {
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    if (tag == "o") objects.emplace_back();
-    if (tag == "v") {
-      Vec3 v;
-      words >> v.x() >> v.y() >> v.z();
-      objects.back().push_back(v);
-    }
-  }
-  return objects;
-}
-
 // One convex piece of a URDF body, in its collision frame: a box, or one prism of a mesh.
 struct UrdfPiece {
   Pose origin;
@@ -130,8 +108,9 @@ std::vector<UrdfPiece> urdf_pieces(const UrdfLink& link) {
     if (const auto* box = std::get_if<UrdfBox>(&c.geometry)) {
       pieces.push_back({c.origin, box->half_extents});
     } else {
-      for (auto& points : obj_objects(std::get<UrdfMesh>(c.geometry).path))
-        pieces.push_back({c.origin, points});
+      // The reader gives each body of a mesh (the palm's OBJ: the palm and the thumb's hinge)
+      // its own hull.
+      pieces.push_back({c.origin, std::get<UrdfMesh>(c.geometry).hull_vertices});
     }
   }
   return pieces;

@@ -45,16 +45,16 @@ constexpr int samples = 1000;
 
 // The URDF read once, with the URDF link of every built-in link and the URDF DOF of every
 // built-in joint, both found by name.
-struct BarrettUrdf {
+struct BarrettUrdfFile {
   UrdfHand hand;
   UrdfDofs dofs;
   std::array<std::size_t, 9> link_of{};
   std::array<std::size_t, 8> dof_of_joint{};
 };
 
-const BarrettUrdf& barrett_urdf() {
-  static const BarrettUrdf urdf = [] {
-    BarrettUrdf u;
+const BarrettUrdfFile& barrett_urdf() {
+  static const BarrettUrdfFile urdf = [] {
+    BarrettUrdfFile u;
     u.hand = read_urdf_hand(std::filesystem::path(GRASPDB_EXAMPLES_DATA_DIR) /
                             "hands/barrett-bh8-280/bhand_model.urdf");
     u.dofs = urdf_dofs(u.hand);
@@ -83,7 +83,7 @@ const BarrettUrdf& barrett_urdf() {
 
 // The URDF's link poses (base_link frame) at the URDF's values of the built-in's joints.
 std::vector<Pose> barrett_urdf_poses(const BarrettJointValues& urdf_values) {
-  const BarrettUrdf& u = barrett_urdf();
+  const BarrettUrdfFile& u = barrett_urdf();
   std::vector<double> dof_values(u.dofs.size(), 0.0);
   for (std::size_t j = 0; j < 8; ++j)
     dof_values[u.dof_of_joint[j]] = urdf_values[static_cast<Eigen::Index>(j)];
@@ -201,7 +201,7 @@ TEST(BarrettUrdfOracle, LinkLengthsAgree) {
   // Measured on the URDF's own kinematics: the spread axes 25 mm either side of the palm centre,
   // the proximal axes 50 mm out from them (GraspIt!'s knuckle a = 50 mm) and the distal axes
   // 70.0003 mm (F1, thumb) and 70.00004 mm (F2) beyond (GraspIt!'s a = 70 mm).
-  const BarrettUrdf& u = barrett_urdf();
+  const BarrettUrdfFile& u = barrett_urdf();
   const BarrettHand hand;
   const std::vector<Pose> urdf = barrett_urdf_poses(
       barrett_urdf_joint_values(hand.joint_values(BarrettHand::Dofs(0.4, 0.6, 0.8, 1.0))));
@@ -225,7 +225,7 @@ TEST(BarrettUrdfOracle, LinkLengthsAgree) {
 }
 
 TEST(BarrettUrdfOracle, TheBuiltInsClosingRangeReachesPastTheUrdfsLimits) {
-  const BarrettUrdf& u = barrett_urdf();
+  const BarrettUrdfFile& u = barrett_urdf();
   const BarrettHand hand;
   const auto urdf_limits = [&](std::size_t j) {
     const UrdfJoint& joint = u.hand.joints[u.dofs.joint_of_dof[u.dof_of_joint[j]]];

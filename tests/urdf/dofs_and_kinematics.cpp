@@ -66,14 +66,17 @@ TEST(UrdfMeshes, ScaledHullVerticesLieInTheScaledBoundingBox) {
     low = low.cwiseMin(v.cwiseProduct(mesh.scale));
     high = high.cwiseMax(v.cwiseProduct(mesh.scale));
   }
+  // Every body of the mesh is its own hull; together they keep the extreme points, so their
+  // box is the scaled mesh's box.
   Vec3 hull_low = Vec3::Constant(INFINITY), hull_high = Vec3::Constant(-INFINITY);
-  for (const Vec3& v : mesh.hull_vertices) {
-    EXPECT_TRUE((v.array() >= low.array() - 1e-12).all() &&
-                (v.array() <= high.array() + 1e-12).all());
-    hull_low = hull_low.cwiseMin(v);
-    hull_high = hull_high.cwiseMax(v);
+  for (const UrdfCollision& c : hand.links[0].collisions) {
+    for (const Vec3& v : std::get<UrdfMesh>(c.geometry).hull_vertices) {
+      EXPECT_TRUE((v.array() >= low.array() - 1e-12).all() &&
+                  (v.array() <= high.array() + 1e-12).all());
+      hull_low = hull_low.cwiseMin(v);
+      hull_high = hull_high.cwiseMax(v);
+    }
   }
-  // The hull keeps the extreme points, so its box is the scaled mesh's box.
   EXPECT_NEAR((hull_low - low).norm(), 0.0, 1e-12);
   EXPECT_NEAR((hull_high - high).norm(), 0.0, 1e-12);
   EXPECT_TRUE((hand.links[0].collisions[0].origin.translation() - Vec3(0.01, 0, 0)).norm() < 1e-15);

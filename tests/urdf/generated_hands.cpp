@@ -119,15 +119,18 @@ TYPED_TEST(GeneratedHand, ForwardKinematicsEqualsTheUrdfsOverRandomPostures) {
                         (got.linear() - expected.linear()).norm()});
     }
   }
-  // The tables carry 15 significant digits; 200 postures of chains of up to 5 joints.
-  EXPECT_LT(worst, 1e-12);
+  // The tables carry 15 significant digits. Rotations are written as roll-pitch-yaw, and
+  // several LEAP origins are pitched +-1.57079 rad, 6e-6 rad off pi/2, where roll and yaw hold
+  // the rotation only to about 1e-11.
+  EXPECT_LT(worst, 1e-10);
 }
 
 TYPED_TEST(GeneratedHand, DofLimitsAreTheUrdfsCoupledLimits) {
   for (int d = 0; d < Hand<TypeParam>::dof; ++d) {
     const std::size_t u = this->urdf_dof(d);
-    EXPECT_NEAR(this->hand_.lower()[d], this->dofs_.lower[u], 1e-15) << this->hand_.dof_spec(d).name;
-    EXPECT_NEAR(this->hand_.upper()[d], this->dofs_.upper[u], 1e-15) << this->hand_.dof_spec(d).name;
+    // 15 significant digits: a continuous joint's [-pi, pi] to 3e-15.
+    EXPECT_NEAR(this->hand_.lower()[d], this->dofs_.lower[u], 1e-14) << this->hand_.dof_spec(d).name;
+    EXPECT_NEAR(this->hand_.upper()[d], this->dofs_.upper[u], 1e-14) << this->hand_.dof_spec(d).name;
   }
 }
 
@@ -214,7 +217,7 @@ TEST(GeneratedTestGripper, TakesEverySettingFromItsConfiguration) {
   ASSERT_EQ(Hand<TestGripper>::dof, 2);
   EXPECT_EQ(hand.dof_spec(0).name, "left_turn");
   EXPECT_EQ(hand.velocity()[0], 0.0);
-  EXPECT_NEAR(hand.lower()[0], -std::numbers::pi, 1e-15);
+  EXPECT_NEAR(hand.lower()[0], -std::numbers::pi, 1e-14);
   EXPECT_EQ(hand.dof_spec(1).name, "left_slide");
   EXPECT_EQ(hand.velocity()[1], 0.1);  // both fingers slide toward the middle as it grows
   EXPECT_EQ(hand.joint(2).ratio, -1.0);

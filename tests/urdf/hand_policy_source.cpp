@@ -93,10 +93,16 @@ TEST(HandPolicyName, TakesLowercaseWordsJoinedBySingleDashes) {
   EXPECT_EQ(hand_policy_type_name("leap-v2"), "LeapV2");
 }
 
+HandPolicyConfig palm_config() {
+  HandPolicyConfig config;
+  config.palm_link = "palm";
+  return config;
+}
+
 TEST(HandPolicySource, WritesTheSameHeaderForTheSameInputs) {
   const HandPolicyIdentity id{"test-gripper", {"From gripper.urdf."}};
-  const std::string first = hand_policy_source(gripper(), {}, id);
-  EXPECT_EQ(first, hand_policy_source(gripper(), {}, id));
+  const std::string first = hand_policy_source(gripper(), palm_config(), id);
+  EXPECT_EQ(first, hand_policy_source(gripper(), palm_config(), id));
   EXPECT_NE(first.find("struct TestGripper {"), std::string::npos);
   EXPECT_NE(first.find("/// From gripper.urdf."), std::string::npos);
   // The mimic: ratio -1, its 5 mm offset folded into the origin as a slide along -y.
@@ -113,7 +119,7 @@ TEST(HandPolicySource, WritesTheSameHeaderForTheSameInputs) {
 }
 
 TEST(HandPolicySource, ScalesAMeshIntoItsHull) {
-  const std::string source = hand_policy_source(gripper(), {}, {"test-gripper", {}});
+  const std::string source = hand_policy_source(gripper(), palm_config(), {"test-gripper", {}});
   // pad.obj is 20 x 4 x 30 mm, scaled by 0.001: its eight corners.
   EXPECT_NE(source.find("std::array<std::array<double, 3>, 8> hull_0"), std::string::npos) << source;
   EXPECT_NE(source.find("{0.01, 0.002, 0.015}"), std::string::npos) << source;

@@ -63,16 +63,19 @@ const UrdfJoint& joint_named(const UrdfHand& hand, const std::string& name) {
   throw std::runtime_error("no joint " + name);
 }
 
-// Counts below are those of the files (links, <collision> elements by geometry, joint types).
+// Counts below are those of the files (links, <collision> elements by geometry, joint types),
+// a mesh of several bodies counted once per body.
 
 TEST(ShippedUrdfHands, BarrettHasEightRevoluteJointsNoMimicAndThreeChains) {
   const UrdfHand hand = read_shipped("barrett-bh8-280/bhand_model.urdf");
   EXPECT_EQ(hand.links.size(), 9u);
   EXPECT_EQ(hand.joints.size(), 8u);
   EXPECT_EQ(count_joints(hand, UrdfJointKind::revolute), 8u);
-  EXPECT_EQ(count_collisions(hand), 32u);
+  // 32 <collision> elements; the palm's OBJ holds two bodies (the palm, the thumb's hinge),
+  // each its own hull.
+  EXPECT_EQ(count_collisions(hand), 33u);
   EXPECT_EQ(count_shapes<UrdfBox>(hand), 29u);
-  EXPECT_EQ(count_shapes<UrdfMesh>(hand), 3u);
+  EXPECT_EQ(count_shapes<UrdfMesh>(hand), 4u);
   EXPECT_EQ(hand.links[0].name, "base_link");
   for (const UrdfJoint& joint : hand.joints) EXPECT_FALSE(joint.mimic) << joint.name;
   const UrdfDofs dofs = urdf_dofs(hand);

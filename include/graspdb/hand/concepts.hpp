@@ -18,6 +18,9 @@
 ///   some link's `LinkSpec::contact` is `LinkContact::soft`, `soft_contact_model` for those
 ///   links' contacts (`SoftFinger<8>`); both are default-constructed to make wrenches;
 /// - optionally `fingertips()`: per chain, the fingertip point in its tip link's frame;
+/// - optionally `chain_gap_tolerance` (`static constexpr double`, m): how far a link's shapes
+///   may stand off the link before it in its chain (hands generated from URDFs whose collision
+///   bodies leave gaps); the hand battery checks contiguity within it, else within 0.1 mm;
 /// - optionally `eigengrasp_amplitude_ranges()`: `std::array<AmplitudeRange, eigengrasp_dim>`,
 ///   the amplitudes the planner searches each eigengrasp over (GraspIt!'s `<Limits>`); without
 ///   it, each eigengrasp's reach over the DOF limits (eigengrasp_reach.hpp).

@@ -12,10 +12,11 @@
 /// `<name>/HandBattery/<hand name>.<behaviour>`. It checks what the planners take for granted:
 ///
 /// - `OpenPosturesAreFreeOfSelfCollision`: at the open posture (`open_posture`) and the
-///   zero posture no two links that `Hand::collision_pairs()` lists overlap.
+///   zero posture, when it is open too, no two links that `Hand::collision_pairs()` lists
+///   overlap.
 /// - `ChainsAreContiguousInAnyPosture`: in random postures within the DOF limits every link
 ///   touches or overlaps the link before it in its chain (the palm for a chain's first link),
-///   so no finger floats free of the hand.
+///   within 0.1 mm or the policy's `chain_gap_tolerance`, so no finger floats free of the hand.
 /// - `EigengraspsRoundTripInsideTheLimits`: from the origin every eigengrasp moves the
 ///   posture within the limits (by amplitudes of 1 % to 100 % of its `Hand::amplitude_range`
 ///   either way), postures map back to their amplitudes, and the projection of any posture is
@@ -123,11 +124,33 @@ int predecessor(const Hand<H>& hand, int k) {
   return before;
 }
 
-/// The postures a hand is expected to be free of self-collision in: the open posture and
-/// the zero posture (clamped into the limits).
+/// The postures a hand is expected to be free of self-collision in: the open posture, and the
+/// zero posture (clamped into the limits) when it is open too, every closing DOF in the open
+/// half of its range (a parallel jaw's zero is often its closed end, where its fingers meet).
 template <HandModel H>
-std::array<typename Hand<H>::Dofs, 2> open_postures(const Hand<H>& hand) {
-  return {open_posture(hand), hand.clamp(Hand<H>::Dofs::Zero())};
+std::vector<typename Hand<H>::Dofs> open_postures(const Hand<H>& hand) {
+  std::vector<typename Hand<H>::Dofs> out{open_posture(hand)};
+  const typename Hand<H>::Dofs zero = hand.clamp(Hand<H>::Dofs::Zero());
+  bool open = true;
+  for (int d = 0; d < Hand<H>::dof; ++d) {
+    const double middle = 0.5 * (hand.lower()[d] + hand.upper()[d]);
+    if (hand.velocity()[d] > 0.0 && zero[d] > middle) open = false;
+    if (hand.velocity()[d] < 0.0 && zero[d] < middle) open = false;
+  }
+  if (open) out.push_back(zero);
+  return out;
+}
+
+/// How far (m) a link may stand off the link before it in its chain: the policy's
+/// `chain_gap_tolerance` when it names one (a hand generated from a URDF whose collision bodies
+/// leave gaps between consecutive links), else 0.1 mm, the contact threshold.
+template <HandModel H>
+constexpr double chain_gap_tolerance() noexcept {
+  if constexpr (requires { H::chain_gap_tolerance; }) {
+    return H::chain_gap_tolerance;
+  } else {
+    return 1e-4;
+  }
 }
 
 /// Whether no two links that `Hand::collision_pairs()` lists overlap at DOFs `q`.
@@ -293,7 +316,7 @@ TYPED_TEST_P(HandBattery, ChainsAreContiguousInAnyPosture) {
     const auto poses = battery::link_poses(hand, q);
     for (int k = 1; k < links; ++k) {
       const int before = battery::predecessor(hand, k);
-      EXPECT_LE(battery::link_gap(hand, poses, before, k), 1e-4)
+      EXPECT_LE(battery::link_gap(hand, poses, before, k), battery::chain_gap_tolerance<TypeParam>())
           << hand.link(before).name << " and " << hand.link(k).name << " at DOFs " << q.transpose();
     }
   }

@@ -22,6 +22,9 @@
 ///   DOF closes toward the end where the fingertips are nearer the palm, unless |delta| < m / 4
 ///   (a spread, velocity 0); velocity 1 for revolute DOFs (0.01 rad a closing step), 0.1 for
 ///   prismatic ones (1 mm a step);
+/// - where the collision bodies leave gaps between consecutive links of a chain (more than the
+///   0.1 mm contact threshold at some sampled posture), `chain_gap_tolerance`, the widest
+///   gap with a margin, tells the hand battery so;
 /// - a link collides with the palm unless its shapes touch the palm's at the open posture
 ///   (every DOF at its non-closing limit) or at mid-range: links hinged at the palm's edge
 ///   always touch it;
@@ -44,6 +47,7 @@
 
 #include "graspdb/collision/shape_pair.hpp"
 #include "graspdb/core/error.hpp"
+#include "graspdb/core/random.hpp"
 #include "graspdb/core/types.hpp"
 #include "graspdb/hand/default_eigengrasps.hpp"
 #include "graspdb/hand/placement.hpp"
@@ -169,6 +173,10 @@ struct GeneratedHand {
   Pose approach = Pose::Identity();
   DefaultEigengrasps eigengrasps;
   double friction = 1.0;
+  /// The widest gap (m) between a link and the link before it in its chain (the palm for the
+  /// first) over the sampled postures, and how many postures were sampled.
+  double chain_gap = 0.0;
+  int gap_postures = 0;
 };
 
 inline PlacedShape urdf_placed_shape(const UrdfGeometry& geometry, const Pose& offset) {
@@ -257,6 +265,43 @@ inline Vec3 any_perpendicular(const Vec3& z) {
                         ? Vec3::UnitX()
                         : (std::abs(z.y()) <= std::abs(z.z()) ? Vec3::UnitY() : Vec3::UnitZ());
   return (seed - seed.dot(z) * z).normalized();
+}
+
+/// The smallest gap (m) between any shape of `a` and any of `b`, 0 when they touch.
+inline double shapes_gap(const std::vector<PlacedShape>& a, const Pose& pose_a,
+                         const std::vector<PlacedShape>& b, const Pose& pose_b) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (const PlacedShape& sa : a) {
+    for (const PlacedShape& sb : b) {
+      gap = std::min(gap, std::max(0.0, shape_gap(sa.shape, pose_a * sa.offset, sb.shape, pose_b * sb.offset)));
+    }
+  }
+  return gap;
+}
+
+/// The widest gap between consecutive links of a chain over the limits, mid-range, the given
+/// postures and 64 seeded random ones (`GeneratedHand::chain_gap`).
+inline void measure_chain_gaps(const UrdfHand& hand, GeneratedHand& g, const std::vector<std::vector<double>>& given) {
+  std::vector<std::vector<double>> postures = given;
+  postures.push_back(g.dofs.lower);
+  postures.push_back(g.dofs.upper);
+  Rng rng(20261222);
+  for (int i = 0; i < 64; ++i) {
+    std::vector<double> q(g.dofs.size());
+    for (std::size_t d = 0; d < q.size(); ++d) q[d] = g.dofs.lower[d] + rng.uniform() * (g.dofs.upper[d] - g.dofs.lower[d]);
+    postures.push_back(q);
+  }
+  for (const std::vector<double>& q : postures) {
+    const std::vector<Pose> poses = generated_link_poses(hand, g, q);
+    for (std::size_t k = 1; k < g.links.size(); ++k) {
+      std::size_t before = 0;
+      for (std::size_t m = 1; m < k; ++m) {
+        if (g.links[m].chain == g.links[k].chain) before = m;
+      }
+      g.chain_gap = std::max(g.chain_gap, shapes_gap(g.links[k].shapes, poses[k], g.links[before].shapes, poses[before]));
+    }
+  }
+  g.gap_postures = static_cast<int>(postures.size());
 }
 
 /// Renumbers the DOFs in the order the joint table first meets them (finger by finger, each
@@ -404,6 +449,8 @@ inline GeneratedHand generate_hand(const UrdfHand& hand, const HandPolicyConfig&
         !shapes_touch(g.links[k].shapes, middle_poses[k], g.links[0].shapes, middle_poses[0]);
   }
 
+  measure_chain_gaps(hand, g, {open, middle, closed});
+
   // Approach: from the palm's centre toward the closed fingertips' centroid unless given.
   const Vec3 palm_centre = shapes_centre(g.links[0].shapes);
   Vec3 approach = Vec3::Zero();
@@ -539,12 +586,23 @@ inline std::string write_generated_hand(const UrdfHand& hand, const GeneratedHan
   }
   s += "  }};\n\n";
 
+  if (g.chain_gap > 1e-4) {
+    // The battery's allowance: a quarter more than measured and 0.2 mm, rounded up to 0.1 mm.
+    const double tolerance = std::ceil((1.25 * g.chain_gap + 2e-4) * 1e4) / 1e4;
+    char measured[32];
+    std::snprintf(measured, sizeof measured, "%.2f", 1e3 * g.chain_gap);
+    s += "  /// The URDF's collision bodies leave up to " + std::string(measured) +
+         " mm between a link and the one before it (over " + std::to_string(g.gap_postures) +
+         " sampled postures):\n  /// the hand battery's allowance for chain contiguity.\n";
+    s += "  static constexpr double chain_gap_tolerance = " + cpp_double(tolerance) + ";\n\n";
+  }
   s += "  /// Every chain starts at the palm frame; its first joint's origin places it.\n";
   s += "  static constexpr std::array<ChainSpec, chain_count> chains{};\n\n";
 
   // Mesh hulls as point tables.
-  std::vector<std::string> hull_tables;
+  std::vector<std::string> hull_tables;  // per shape, its point table's name (meshes only)
   std::string tables;
+  int mesh_tables = 0;
   for (std::size_t k = 0; k < g.links.size(); ++k) {
     for (std::size_t i = 0; i < g.links[k].geometry.size(); ++i) {
       const auto* mesh = std::get_if<UrdfMesh>(g.links[k].geometry[i]);
@@ -552,7 +610,7 @@ inline std::string write_generated_hand(const UrdfHand& hand, const GeneratedHan
         hull_tables.emplace_back();
         continue;
       }
-      const std::string table = "hull_" + std::to_string(hull_tables.size());
+      const std::string table = "hull_" + std::to_string(mesh_tables++);
       hull_tables.push_back(table);
       std::string file = mesh->path;
       if (const auto slash = file.find_last_of('/'); slash != std::string::npos) file = file.substr(slash + 1);

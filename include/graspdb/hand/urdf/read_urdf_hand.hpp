@@ -19,6 +19,7 @@
 #include "graspdb/core/types.hpp"
 #include "graspdb/geometry/convex_shapes.hpp"
 #include "graspdb/geometry/io/load_mesh.hpp"
+#include "graspdb/hand/urdf/detail/mesh_parts.hpp"
 #include "graspdb/hand/urdf/detail/urdf_mesh_path.hpp"
 #include "graspdb/hand/urdf/detail/urdfdom_model.hpp"
 #include "graspdb/hand/urdf/urdf_dofs.hpp"
@@ -103,8 +104,8 @@ class UrdfHandBuilder {
       const std::string location = "link '" + link.name + "': collision " + std::to_string(c + 1);
       const urdf::Collision& collision = *link.collision_array[c];
       if (!collision.geometry) throw Error(hand_.source, location, "no geometry");
-      out.collisions.push_back(
-          {pose(collision.origin, location), geometry(*collision.geometry, location)});
+      const Pose origin = pose(collision.origin, location);
+      for (UrdfGeometry& g : geometries(*collision.geometry, location)) out.collisions.push_back({origin, std::move(g)});
     }
     hand_.links.push_back(std::move(out));
   }
@@ -146,20 +147,21 @@ class UrdfHandBuilder {
     return out;
   }
 
-  UrdfGeometry geometry(const urdf::Geometry& shape, const std::string& location) const {
+  /// The shape of a `<geometry>`: one, or one per separate body of a mesh.
+  std::vector<UrdfGeometry> geometries(const urdf::Geometry& shape, const std::string& location) const {
     switch (shape.type) {
       case urdf::Geometry::BOX: {
         const auto& box = static_cast<const urdf::Box&>(shape);
-        return UrdfBox{0.5 * size(vector(box.dim, location + ": box size"), location)};
+        return {UrdfBox{0.5 * size(vector(box.dim, location + ": box size"), location)}};
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cylinder = static_cast<const urdf::Cylinder&>(shape);
-        return UrdfCylinder{length(cylinder.radius, location + ": cylinder radius"),
-                            0.5 * length(cylinder.length, location + ": cylinder length")};
+        return {UrdfCylinder{length(cylinder.radius, location + ": cylinder radius"),
+                             0.5 * length(cylinder.length, location + ": cylinder length")}};
       }
       case urdf::Geometry::SPHERE: {
         const auto& sphere = static_cast<const urdf::Sphere&>(shape);
-        return UrdfSphere{length(sphere.radius, location + ": sphere radius")};
+        return {UrdfSphere{length(sphere.radius, location + ": sphere radius")}};
       }
       case urdf::Geometry::MESH: break;
     }
@@ -181,9 +183,13 @@ class UrdfHandBuilder {
       throw Error(hand_.source, location, "mesh '" + mesh.filename + "' has no vertices");
     }
     for (Vec3& v : triangles.vertices) v = v.cwiseProduct(out.scale);
-    const ConvexPolytope hull(triangles.vertices);
-    out.hull_vertices.assign(hull.vertices().begin(), hull.vertices().end());
-    return out;
+    std::vector<UrdfGeometry> parts;
+    for (const std::vector<Vec3>& part : mesh_part_vertices(triangles)) {
+      const ConvexPolytope hull(part);
+      out.hull_vertices.assign(hull.vertices().begin(), hull.vertices().end());
+      parts.push_back(out);
+    }
+    return parts;
   }
 
   Pose pose(const urdf::Pose& p, const std::string& location) const {

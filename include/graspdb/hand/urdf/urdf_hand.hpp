@@ -34,7 +34,9 @@ struct UrdfSphere {
 };
 
 /// A `<mesh>`, read and reduced to the vertices of its convex hull, `scale` applied (per
-/// axis of the shape frame), so the shape is the hull of `hull_vertices`.
+/// axis of the shape frame), so the shape is the hull of `hull_vertices`. A mesh of several
+/// separate bodies (connected parts) is one `UrdfMesh` per body, each in its own
+/// `UrdfCollision`.
 struct UrdfMesh {
   /// The file read, after resolving the URDF's `filename` (relative to the URDF's folder,
   /// `file://` or `package://`).
@@ -45,7 +47,8 @@ struct UrdfMesh {
 
 using UrdfGeometry = std::variant<UrdfBox, UrdfCylinder, UrdfSphere, UrdfMesh>;
 
-/// One `<collision>` element: a shape placed by `origin` in its link's frame.
+/// A shape of a `<collision>` element, placed by its `origin` in its link's frame (a mesh of
+/// several bodies gives one per body).
 struct UrdfCollision {
   Pose origin = Pose::Identity();
   UrdfGeometry geometry;
