@@ -100,7 +100,8 @@ add_test(NAME downstream.find_package
            -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
            -DDOWNSTREAM_CLI=$<BOOL:$<TARGET_EXISTS:graspdb_hand_policy>>
            -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
-set_tests_properties(downstream.find_package PROPERTIES LABELS downstream)
+# The longest entry (it builds a whole CLI): started first, beside the rest of the suite.
+set_tests_properties(downstream.find_package PROPERTIES LABELS downstream COST 1000)
 
 if(TARGET graspdb_cli)
   add_subdirectory(cli)

@@ -25,5 +25,5 @@ if(GRASPDB_BUILD_TESTS)
              -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
              -DAPP=custom_hand
              -P ${PROJECT_SOURCE_DIR}/tests/downstream/run.cmake)
-  set_tests_properties(downstream.custom_hand PROPERTIES LABELS downstream)
+  set_tests_properties(downstream.custom_hand PROPERTIES LABELS downstream COST 500)
 endif()

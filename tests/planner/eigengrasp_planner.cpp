@@ -280,14 +280,16 @@ struct JawOverGraspItsRange : ParallelJaw {
 TEST(EigengraspSearchSpace, AmplitudesSpanEachEigengraspsRange) {
   const Object cube(make_box(Vec3(0.04, 0.04, 0.04)), "cube");
   const Hand<ParallelJaw> jaw;
-  const AnnealingVariable& stroke = SearchSpace<ParallelJaw>(jaw, cube).variables()[0];
+  const SearchSpace<ParallelJaw> jaw_space(jaw, cube);
+  const AnnealingVariable& stroke = jaw_space.variables()[0];
   EXPECT_EQ(stroke.lower, 0.0);
   EXPECT_EQ(stroke.upper, ParallelJaw::stroke);
   EXPECT_EQ(stroke.max_jump, 0.25 * ParallelJaw::stroke);
   // The Barrett hand keeps GraspIt!'s [-4, 4] with jumps of 2.
   const Hand<Policy> barrett;
+  const SearchSpace<Policy> barrett_space(barrett, cube);
   for (int e = 0; e < 2; ++e) {
-    const AnnealingVariable& v = SearchSpace<Policy>(barrett, cube).variables()[static_cast<std::size_t>(e)];
+    const AnnealingVariable& v = barrett_space.variables()[static_cast<std::size_t>(e)];
     EXPECT_EQ(v.lower, -4.0);
     EXPECT_EQ(v.upper, 4.0);
     EXPECT_EQ(v.max_jump, 2.0);
