@@ -109,6 +109,9 @@ if(TARGET graspdb::urdf AND (GRASPDB_BUILD_TESTS OR GRASPDB_BUILD_EXAMPLES OR GR
   set(GRASPDB_SHIPPED_HANDS franka-hand allegro leap barrett-urdf)
   graspdb_add_precompiled_hands(graspdb_shipped_hands HANDS ${GRASPDB_SHIPPED_HANDS}
                                 BUILTIN graspdb_precompiled_hands)
+  # Built for what links it (the CLI, the URDF tests, the hand benchmarks), not on its own: a
+  # filtered test build (CI's ThreadSanitizer stage) has none of them.
+  set_target_properties(graspdb_shipped_hands PROPERTIES EXCLUDE_FROM_ALL ON)
   graspdb_set_warnings(graspdb_shipped_hands)
   graspdb_set_sanitizers(graspdb_shipped_hands)
 elseif(NOT TARGET graspdb::urdf)
